@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "algorithms/input_error.h"
+#include "environments/generators/generator_support.h"
 
 #ifndef OABENCH_SOURCE_DIR
 #define OABENCH_SOURCE_DIR "."
@@ -15,8 +16,6 @@
 namespace oabench {
 
 namespace {
-
-constexpr double kSlab_m = 0.1;
 
 std::string ReadGzip(const std::string& path) {
   gzFile file = gzopen(path.c_str(), "rb");
@@ -71,12 +70,6 @@ std::vector<double> Numbers(std::string_view text, const std::string& where) {
   return values;
 }
 
-Obstacle Box(const Eigen::Vector3d& center_W, const Eigen::Vector3d& size_m) {
-  Obstacle obstacle;
-  obstacle.shape = BoxShape{size_m};
-  obstacle.X_WB.translation() = center_W;
-  return obstacle;
-}
 
 }  // namespace
 
@@ -148,27 +141,15 @@ Scene ImportBarnWorld(int world, const std::string& barn_folder) {
       throw InputError(where + ": expected an upright cylinder (roll = pitch = 0)");
     }
     Obstacle post;
-    post.shape = CylinderShape{radius[0], kBarnCeiling_m + 2 * kSlab_m};
+    post.shape = CylinderShape{radius[0], kBarnCeiling_m + 2 * generators::kSlabThickness_m};
     post.X_WB.translation() = Eigen::Vector3d(pose[0], pose[1], kBarnCeiling_m / 2);
     post.mark = {path, 0, 0};
     scene.obstacles.push_back(std::move(post));
   }
   if (scene.obstacles.empty()) throw InputError(path + ": no cylinder models found");
 
-  const Eigen::Vector3d lo = scene.bounds_W.min();
-  const Eigen::Vector3d hi = scene.bounds_W.max();
-  const Eigen::Vector3d mid = scene.bounds_W.center();
-  const Eigen::Vector3d size = scene.bounds_W.sizes();
-  const double t = kSlab_m;
-  const double h = size.z() + 2 * t;
-  scene.obstacles.push_back(
-      Box({mid.x(), mid.y(), lo.z() - t / 2}, {size.x() + 2 * t, size.y() + 2 * t, t}));
-  scene.obstacles.push_back(
-      Box({mid.x(), mid.y(), hi.z() + t / 2}, {size.x() + 2 * t, size.y() + 2 * t, t}));
-  scene.obstacles.push_back(Box({lo.x() - t / 2, mid.y(), mid.z()}, {t, size.y() + 2 * t, h}));
-  scene.obstacles.push_back(Box({hi.x() + t / 2, mid.y(), mid.z()}, {t, size.y() + 2 * t, h}));
-  scene.obstacles.push_back(Box({mid.x(), lo.y() - t / 2, mid.z()}, {size.x() + 2 * t, t, h}));
-  scene.obstacles.push_back(Box({mid.x(), hi.y() + t / 2, mid.z()}, {size.x() + 2 * t, t, h}));
+  // Floor, ceiling and side walls just outside the bounds, as every generated scene has.
+  generators::AddEnclosure({}, &scene);
   return scene;
 }
 

@@ -93,7 +93,7 @@ std::string PlanCacheKey(const Scene& scene, const ReferencePlannerSettings& set
   std::ostringstream text;
   text.precision(17);
   text << kFormat << "\nompl " << OMPL_MAJOR_VERSION << '.' << OMPL_MINOR_VERSION << '.'
-       << OMPL_PATCH_VERSION << "\n";
+       << OMPL_PATCH_VERSION << "\nplanner_revision " << kReferencePlannerRevision << "\n";
   WriteGeometry(scene, text);
   text << settings.CanonicalText();
   const std::string canonical = text.str();

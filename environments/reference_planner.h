@@ -49,6 +49,11 @@ struct ReferencePlannerSettings {
   std::string CanonicalText() const;
 };
 
+// The revision of PlanReferencePath's own method (state space, validity checking, simplification,
+// the choice among solutions). The plan cache's key holds it, so cached plans made by an older
+// method are not reused: bump it with every change that can change a plan.
+inline constexpr int kReferencePlannerRevision = 1;
+
 // A collision-free path for the robot's sphere from the scene's start to its goal (the goal's
 // centre), inside the scene's bounds.
 struct ReferencePath {
