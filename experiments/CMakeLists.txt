@@ -2,14 +2,21 @@
 add_library(oabench_experiments
   atomic_file.cc
   command_line.cc
+  decision_data.cc
   episode_command.cc
+  episode_recording.cc
   episode_report.cc
   episode_runner.cc
   json_writer.cc
   list_command.cc
   merge_command.cc
   plan_command.cc
+  python_plot.cc
+  recording_replay.cc
+  replay_command.cc
   run_command.cc
+  scene_geometry_json.cc
+  step_command.cc
   suite.cc
   suite_outputs.cc
   suite_results.cc
@@ -24,7 +31,10 @@ target_compile_definitions(oabench_experiments PUBLIC OABENCH_VERSION="${PROJECT
 find_package(Threads REQUIRED)
 target_link_libraries(oabench_experiments PRIVATE yaml-cpp Threads::Threads)
 target_compile_definitions(oabench_experiments PRIVATE
-  OABENCH_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/experiments/plots/plot_suite.py")
+  OABENCH_PLOTS_DIR="${PROJECT_SOURCE_DIR}/experiments/plots")
+# Recordings (`oabench episode --record`, experiments/RECORDING.md) are zlib streams.
+find_package(ZLIB REQUIRED)
+target_link_libraries(oabench_experiments PRIVATE ZLIB::ZLIB)
 
 add_executable(oabench oabench_main.cc)
 target_link_libraries(oabench PRIVATE oabench_experiments)

@@ -12,5 +12,7 @@ int RunEpisodeCommand(std::vector<std::string> arguments);
 int RunPlanCommand(std::vector<std::string> arguments);
 int RunRunCommand(std::vector<std::string> arguments);
 int RunMergeCommand(std::vector<std::string> arguments);
+int RunStepCommand(std::vector<std::string> arguments);
+int RunReplayCommand(std::vector<std::string> arguments);
 
 }  // namespace oabench

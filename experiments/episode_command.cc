@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -8,6 +9,7 @@
 #include "experiments/atomic_file.h"
 #include "experiments/command_line.h"
 #include "experiments/commands.h"
+#include "experiments/episode_recording.h"
 #include "experiments/episode_report.h"
 #include "experiments/episode_runner.h"
 #include "experiments/trace_writer.h"
@@ -38,7 +40,24 @@ options:
                           OMPL reference (up to a few seconds) and caches it ($OABENCH_PLAN_CACHE,
                           default ~/.cache/oabench/plans)
   --trace FILE.csv        write the per-step trace (written whole at the end, or not at all)
+  --record DIR            keep every step's avoider input and answer in
+                          DIR/<scene>.<avoider>.seed<N>.oarec (zlib-compressed; written whole at
+                          the end, or not at all; DIR is created if its parent exists), for
+                          `oabench step --from` and `oabench replay` (experiments/RECORDING.md)
 )";
+
+// The folder of --record: an existing writable folder, or one that can be made in an existing
+// parent. Checked (and made) before the episode runs.
+void PrepareRecordFolder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::exists(dir, error) && !fs::is_directory(dir, error)) {
+    throw InputError("--record '" + dir + "': is a file, expected a folder");
+  }
+  if (!fs::exists(dir, error) && !fs::create_directory(dir, error)) {
+    throw InputError("--record '" + dir + "': cannot create the folder (" + error.message() + ")");
+  }
+}
 
 }  // namespace
 
@@ -47,6 +66,7 @@ int RunEpisodeCommand(std::vector<std::string> arguments) {
   std::optional<std::string> scene_path;
   std::optional<std::string> avoider_name;
   std::optional<std::string> trace_path;
+  std::optional<std::string> record_dir;
   ParameterAssignments assignments;
   EpisodeOptions options;
   bool json = false;
@@ -77,23 +97,37 @@ int RunEpisodeCommand(std::vector<std::string> arguments) {
       json = true;
     } else if (flag == "--trace") {
       trace_path = reader.TakeValue(flag);
+    } else if (flag == "--record") {
+      record_dir = reader.TakeValue(flag);
     } else if (!flag.empty() && flag[0] == '-') {
-      reader.Fail("unknown option '" + flag + "'");
+      reader.FailUnknownOption(flag);
     } else if (scene_path) {
       reader.Fail("one scene file expected, got a second: '" + flag + "'");
     } else {
       scene_path = flag;
     }
   }
-  if (!scene_path) reader.Fail("missing the scene file");
-  if (!avoider_name) reader.Fail("missing --avoider NAME");
+  if (!scene_path) reader.FailMissing("a scene (a file, gen:NAME or barn:N)");
+  if (!avoider_name) reader.FailMissing("--avoider NAME");
   // Every input is checked before anything runs or is written.
   std::unique_ptr<Avoider> avoider = CreateAvoider(*avoider_name, assignments);
   if (trace_path) CheckWritableFilePath(*trace_path, "--trace");
-  SimulatedWorld world(BuildScene(ParseSceneSource(*scene_path)));
+  const SceneSource source = ParseSceneSource(*scene_path);
+  SimulatedWorld world(BuildScene(source));
   const MotionLawKind law = options.motion_law.value_or(world.scene().motion.kind);
+  std::unique_ptr<EpisodeRecorder> recorder;
+  if (record_dir) {
+    PrepareRecordFolder(*record_dir);
+    recorder = std::make_unique<EpisodeRecorder>(
+        (std::filesystem::path(*record_dir) /
+         RecordingFileName(source, *avoider_name, options.seed))
+            .string(),
+        MakeRecordingHeader(*scene_path, world.scene(), *avoider_name, assignments, options));
+    options.observer = recorder.get();
+  }
 
   const EpisodeTrace trace = RunEpisode(world, *avoider, options);
+  if (recorder) recorder->Finish(trace);
 
   if (trace_path) {
     WriteFileAtomically(*trace_path, [&](std::ostream& out) { WriteTraceCsv(trace, out); });
@@ -105,6 +139,7 @@ int RunEpisodeCommand(std::vector<std::string> arguments) {
   } else {
     WriteEpisodeText(world.scene(), *avoider_name, trace, std::cout);
   }
+  if (recorder) std::cerr << "recording: " << recorder->path() << "\n";
   return 0;
 }
 

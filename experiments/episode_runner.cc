@@ -87,11 +87,13 @@ void EpisodeSimulation::Step() {
   try {
     avoider_.Step(input_, &output_);
   } catch (const std::exception& e) {
+    if (options_.observer) options_.observer->OnStep(input_, nullptr, e.what());
     trace_.error = std::string("avoider '") + std::string(avoider_.name()) +
                    "' failed at t=" + std::to_string(time_s_) + " s: " + e.what();
     return Finish(EpisodeOutcome::kError);
   }
   const auto elapsed = std::chrono::steady_clock::now() - started;
+  if (options_.observer) options_.observer->OnStep(input_, &output_, {});
 
   const double sensed_clearance_m = SensedClearance(points_R_, radius_m);
   const MotionCommand command =

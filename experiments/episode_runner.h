@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <string_view>
 #include <vector>
 
 #include "algorithms/avoider.h"
@@ -11,6 +12,16 @@
 #include "metrics/episode_trace.h"
 
 namespace oabench {
+
+// Sees every control step's avoider call: what the avoider was given and what it answered (or
+// the message it threw). `oabench episode --record` uses one to keep the inputs for replay.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  // `output` is null when the avoider threw (then `error` holds its message).
+  virtual void OnStep(const AvoiderInput& input, const AvoiderOutput* output,
+                      std::string_view error) = 0;
+};
 
 struct EpisodeOptions {
   std::uint64_t seed = 0;                   // seeds the sensor's noise and dropout
@@ -22,6 +33,8 @@ struct EpisodeOptions {
   // exactly) follows the commanded arc closely.
   double max_substep_translation_radii = 0.25;
   double max_substep_turn_rad = 5.0 * 3.14159265358979323846 / 180.0;
+  // Called after each avoider call, outside the timed part; not owned. Null: none.
+  StepObserver* observer = nullptr;
 };
 
 // One closed-loop episode, a control step at a time (for benchmarks, replays and the runner).

@@ -20,6 +20,8 @@ commands:
   plan       the OMPL reference path of a scene
   run        run an experiment suite (episodes.csv, summaries, plots)
   merge      merge the output folders of sharded runs
+  step       one decision of an avoider on a recorded step or a point file (--plot draws it)
+  replay     a recorded episode as a video or PNG frames: scene, trajectory, angular map
 
 `oabench COMMAND --help` describes each command. Exit codes: 0 done, 2 bad input, 1 internal error.
 )";
@@ -40,7 +42,11 @@ int main(int argc, char** argv) {
     if (command == "plan") return oabench::RunPlanCommand(std::move(rest));
     if (command == "run") return oabench::RunRunCommand(std::move(rest));
     if (command == "merge") return oabench::RunMergeCommand(std::move(rest));
-    std::cerr << "oabench: unknown command '" << command << "' (see oabench --help)\n";
+    if (command == "step") return oabench::RunStepCommand(std::move(rest));
+    if (command == "replay") return oabench::RunReplayCommand(std::move(rest));
+    std::cerr
+        << "oabench: expected a command (list, episode, plan, run, merge, step, replay), got '"
+        << command << "' (see oabench --help)\n";
     return 2;
   } catch (const oabench::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
