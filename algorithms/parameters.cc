@@ -68,8 +68,9 @@ void ParameterTable::Set(std::string_view key, std::string_view text) const {
   if (spec == nullptr) {
     std::string valid;
     for (const ParameterSpec& s : specs_) valid += (valid.empty() ? "" : ", ") + s.name;
-    throw InputError("unknown parameter '" + std::string(key) +
-                     "'; valid parameters: " + (valid.empty() ? "(none)" : valid));
+    throw InputError(
+        "unknown parameter '" + std::string(key) +
+        "'; expected one of the valid parameters: " + (valid.empty() ? "(none)" : valid));
   }
   double value = 0.0;
   const char* begin = text.data();

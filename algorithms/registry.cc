@@ -53,7 +53,8 @@ std::unique_ptr<Avoider> CreateAvoider(std::string_view name,
   for (const AvoiderEntry& entry : kEntries) {
     valid += (valid.empty() ? "" : ", ") + std::string(entry.name);
   }
-  throw InputError("unknown avoider '" + std::string(name) + "'; registered avoiders: " + valid);
+  throw InputError("unknown avoider '" + std::string(name) +
+                   "'; expected one of the registered avoiders: " + valid);
 }
 
 }  // namespace oabench

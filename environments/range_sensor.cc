@@ -124,41 +124,71 @@ void ValidateSensorSpec(const SensorSpec& spec) {
   ValidateSensorFaultSpec(spec.faults);
 }
 
+namespace {
+
+// The ray grid of a spec (see RangeSensor): the kept azimuths and elevations, and where each
+// full-grid azimuth index landed (-1: outside the field of view).
+struct SensorGrid {
+  std::vector<double> thetas;
+  std::vector<double> psis;
+  std::vector<int> azimuth_of;
+  int first_elevation = -1;
+};
+
+SensorGrid MakeSensorGrid(const SensorSpec& spec) {
+  SensorGrid grid;
+  const double step_rad = spec.resolution_deg * kPi / 180.0;
+  const int full_azimuths = static_cast<int>(std::lround(360.0 / spec.resolution_deg));
+  const int full_elevations = static_cast<int>(std::lround(180.0 / spec.resolution_deg)) + 1;
+  const double half_azimuth_fov = 0.5 * spec.azimuth_fov_deg * kPi / 180.0 + kGridSlack;
+  const double half_elevation_fov = 0.5 * spec.elevation_fov_deg * kPi / 180.0 + kGridSlack;
+  grid.azimuth_of.assign(full_azimuths, -1);
+  for (int i = 0; i < full_azimuths; ++i) {
+    const double theta = kPi - i * step_rad;  // in (-pi, pi] for every i
+    if (std::abs(theta) <= half_azimuth_fov) {
+      grid.azimuth_of[i] = static_cast<int>(grid.thetas.size());
+      grid.thetas.push_back(theta);
+    }
+  }
+  for (int j = 0; j < full_elevations; ++j) {
+    const double psi = 0.5 * kPi - j * step_rad;
+    if (std::abs(psi) <= half_elevation_fov) {
+      if (grid.first_elevation < 0) grid.first_elevation = j;
+      grid.psis.push_back(psi);
+    }
+  }
+  if (grid.thetas.empty() || grid.psis.empty()) {
+    throw InputError("sensor: expected fields of view that hold at least one ray of the " +
+                     Number(spec.resolution_deg) + " deg grid (azimuths 180 - i x " +
+                     Number(spec.resolution_deg) + " deg, elevations 90 - j x " +
+                     Number(spec.resolution_deg) + " deg), got azimuth_fov_deg " +
+                     Number(spec.azimuth_fov_deg) + " and elevation_fov_deg " +
+                     Number(spec.elevation_fov_deg) + ", which hold no ray (" +
+                     std::to_string(grid.thetas.size()) + " azimuths x " +
+                     std::to_string(grid.psis.size()) + " elevations)");
+  }
+  return grid;
+}
+
+}  // namespace
+
+void ValidateSensorGrid(const SensorSpec& spec) {
+  ValidateSensorSpec(spec);
+  MakeSensorGrid(spec);
+}
+
 RangeSensor::RangeSensor(const BulletWorld& world, const SensorSpec& spec)
     : world_(world), spec_(spec) {
   ValidateSensorSpec(spec_);
   step_rad_ = spec_.resolution_deg * kPi / 180.0;
   full_azimuths_ = static_cast<int>(std::lround(360.0 / spec_.resolution_deg));
-  const int full_elevations = static_cast<int>(std::lround(180.0 / spec_.resolution_deg)) + 1;
-  const double half_azimuth_fov = 0.5 * spec_.azimuth_fov_deg * kPi / 180.0 + kGridSlack;
-  const double half_elevation_fov = 0.5 * spec_.elevation_fov_deg * kPi / 180.0 + kGridSlack;
-
-  azimuth_of_.assign(full_azimuths_, -1);
-  std::vector<double> thetas;
-  for (int i = 0; i < full_azimuths_; ++i) {
-    const double theta = kPi - i * step_rad_;  // in (-pi, pi] for every i
-    if (std::abs(theta) <= half_azimuth_fov) {
-      azimuth_of_[i] = static_cast<int>(thetas.size());
-      thetas.push_back(theta);
-    }
-  }
-  std::vector<double> psis;
-  first_elevation_ = -1;
-  for (int j = 0; j < full_elevations; ++j) {
-    const double psi = 0.5 * kPi - j * step_rad_;
-    if (std::abs(psi) <= half_elevation_fov) {
-      if (first_elevation_ < 0) first_elevation_ = j;
-      psis.push_back(psi);
-    }
-  }
+  SensorGrid grid = MakeSensorGrid(spec_);
+  azimuth_of_ = std::move(grid.azimuth_of);
+  first_elevation_ = grid.first_elevation;
+  const std::vector<double>& thetas = grid.thetas;
+  const std::vector<double>& psis = grid.psis;
   azimuth_count_ = static_cast<int>(thetas.size());
   elevation_count_ = static_cast<int>(psis.size());
-  if (azimuth_count_ == 0 || elevation_count_ == 0) {
-    throw InputError("sensor: the fields of view (azimuth_fov_deg " +
-                     Number(spec_.azimuth_fov_deg) + ", elevation_fov_deg " +
-                     Number(spec_.elevation_fov_deg) + ") hold no ray of the " +
-                     Number(spec_.resolution_deg) + " deg grid");
-  }
   for (double psi : psis) {
     ring_sin_psi_.push_back(std::sin(psi));
     ring_cos_psi_.push_back(std::cos(psi));

@@ -20,6 +20,10 @@ namespace oabench {
 // probability in [0, 1]. Every number must be finite.
 void ValidateSensorSpec(const SensorSpec& spec);
 
+// ValidateSensorSpec, then throws InputError ("sensor: expected fields of view that hold at least
+// one ray ...") when the fields of view keep no ray of the grid RangeSensor would build.
+void ValidateSensorGrid(const SensorSpec& spec);
+
 // A robot-centred 3D range sensor, simulated by Bullet ray casting. Its rays lie on a fixed grid
 // in the robot frame: azimuth theta = pi - i*step for i in [0, round(360/step)) (the ORM's sector
 // rows) and elevation psi = pi/2 - j*step for j in [0, round(180/step)], direction

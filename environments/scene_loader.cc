@@ -15,6 +15,7 @@
 #include "algorithms/input_error.h"
 #include "environments/collision_world.h"
 #include "environments/mesh_loader.h"
+#include "environments/range_sensor.h"
 #include "environments/yaml_fields.h"
 
 namespace oabench {
@@ -72,6 +73,7 @@ class Parser : public YamlReader {
   void ParseControl(const YAML::Node& node, Scene* scene) const;
   void ParseSensor(const YAML::Node& node, Scene* scene) const;
   void ParseSensorFaults(const YAML::Node& node, SensorFaultSpec* faults) const;
+  void CheckSensorGrid(const Fields& fields, const SensorSpec& spec) const;
   void ParseStart(const Fields& root, Scene* scene, std::optional<Eigen::Vector3d>* heading) const;
   void ParseGoal(const Fields& root, Scene* scene, bool* has_tolerance) const;
   void ParseBounds(const Fields& root, Scene* scene) const;
@@ -137,6 +139,34 @@ void Parser::ParseSensor(const YAML::Node& node, Scene* scene) const {
     s.dropout_probability = InRange(*n, "sensor.dropout", SensorSpecRanges::kDropout);
   }
   if (const YAML::Node* n = fields.Find("faults")) ParseSensorFaults(*n, &s.faults);
+  CheckSensorGrid(fields, s);
+}
+
+void Parser::CheckSensorGrid(const Fields& fields, const SensorSpec& spec) const {
+  // The ray grid is RangeSensor's (ValidateSensorGrid), so fields of view that fall between the
+  // grid's rays fail here, at their place in the file, not when an episode starts.
+  const auto holds_a_ray = [](const SensorSpec& probe, std::string* message) {
+    try {
+      ValidateSensorGrid(probe);
+      return true;
+    } catch (const InputError& e) {
+      *message = e.what();
+      return false;
+    }
+  };
+  std::string message;
+  if (holds_a_ray(spec, &message)) return;
+  // Blame the field of view that holds no ray: the azimuth one when even the full elevation
+  // range would not help.
+  SensorSpec full_elevation = spec;
+  full_elevation.elevation_fov_deg = 180.0;
+  std::string unused;
+  const char* key = holds_a_ray(full_elevation, &unused) ? "elevation_fov_deg" : "azimuth_fov_deg";
+  const YAML::Node* node = fields.Find(key);
+  // RangeSensor's message starts "sensor: "; the key path replaces it.
+  const std::string prefix = "sensor: ";
+  if (message.rfind(prefix, 0) == 0) message.erase(0, prefix.size());
+  Fail(node != nullptr ? *node : fields.map(), fields.Child(key), message);
 }
 
 void Parser::ParseSensorFaults(const YAML::Node& node, SensorFaultSpec* faults) const {
@@ -179,7 +209,9 @@ void Parser::ParseStart(const Fields& root, Scene* scene,
   if (const YAML::Node* n = fields.Find("heading")) {
     const Eigen::Vector3d h = Vector(*n, "start.heading");
     if (!(h.norm() > 0.0)) {
-      Fail(*n, "start.heading", "expected a non-zero direction, got " + Describe(*n));
+      Fail(*n, "start.heading",
+           "expected a non-zero direction, got [" + (*n)[0].Scalar() + ", " + (*n)[1].Scalar() +
+               ", " + (*n)[2].Scalar() + "]");
     }
     *heading = h.normalized();
   }

@@ -129,13 +129,14 @@ SceneSource ParseSceneSource(const std::string& text) {
   source.generator = fields[0];
   const SceneGeneratorEntry* entry = FindSceneGenerator(source.generator);
   if (entry == nullptr) {
-    Fail(text,
-         "unknown scene generator '" + source.generator + "'; valid generators: " + NamesOf());
+    Fail(text, "unknown scene generator '" + source.generator +
+                   "'; expected one of the generators: " + NamesOf());
   }
   const std::vector<GeneratorParameterInfo> infos = entry->parameters();
   bool seed_given = false;
   for (size_t f = 1; f < fields.size(); ++f) {
-    if (fields[f].empty()) Fail(text, "empty field after ':'");
+    if (fields[f].empty())
+      Fail(text, "expected NAME or KEY=VALUE between the ':', got an empty field");
     for (size_t at = 0;;) {
       const size_t comma = fields[f].find(',', at);
       const std::string item =
@@ -145,7 +146,7 @@ SceneSource ParseSceneSource(const std::string& text) {
       const std::string key = item.substr(0, eq);
       const std::string value = item.substr(eq + 1);
       if (key == "seed") {
-        if (seed_given) Fail(text, "seed given twice");
+        if (seed_given) Fail(text, "expected seed=N at most once, got it twice");
         if (!ParseWhole(std::string_view(value), &source.seed)) {
           Fail(text, "seed: expected a whole number >= 0, got '" + value + "'");
         }
@@ -157,7 +158,7 @@ SceneSource ParseSceneSource(const std::string& text) {
           std::string valid;
           for (const auto& info : infos) valid += (valid.empty() ? "" : ", ") + info.name;
           Fail(text, "unknown parameter '" + key + "' of generator '" + source.generator +
-                         "'; valid parameters: seed, " + valid);
+                         "'; expected one of its parameters: seed, " + valid);
         }
         if (value.empty()) Fail(text, "parameter '" + key + "': expected a value");
         source.parameters.emplace_back(key, value);

@@ -12,6 +12,17 @@ namespace oabench {
 void WriteFileAtomically(const std::string& path,
                          const std::function<void(std::ostream&)>& write_content);
 
+// Copies `from` to `to` the same way (a temporary beside `to`, renamed once complete). Throws
+// InputError naming both paths when reading or writing fails.
+void CopyFileAtomically(const std::string& from, const std::string& to);
+
+// True for the temporaries WriteFileAtomically makes ("NAME.tmp.PID.N").
+bool IsTemporaryFileName(const std::string& file_name);
+
+// Removes the temporaries in `folder` (not recursive) left by processes that no longer run (a
+// killed run): a live process's temporary is kept. Returns how many were removed.
+int RemoveStaleTemporaries(const std::string& folder);
+
 // Throws InputError (naming `what` and the path) unless `path`'s folder exists and is writable.
 void CheckWritableFilePath(const std::string& path, const std::string& what);
 

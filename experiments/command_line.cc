@@ -15,10 +15,18 @@ void ArgumentReader::Fail(const std::string& message) const {
                    " --help)");
 }
 
+void ArgumentReader::FailUnknownOption(const std::string& flag) const {
+  Fail("expected one of the options `oabench " + command_ + " --help` lists, got '" + flag + "'");
+}
+
+void ArgumentReader::FailMissing(const std::string& what) const {
+  Fail("expected " + what + ", got none");
+}
+
 std::string ArgumentReader::Take() { return arguments_.at(next_++); }
 
 std::string ArgumentReader::TakeValue(std::string_view flag) {
-  if (done()) Fail(std::string(flag) + " needs a value");
+  if (done()) Fail(std::string(flag) + ": expected a value after it, got the end of the line");
   return Take();
 }
 

@@ -23,6 +23,10 @@ class ArgumentReader {
 
   // Throws an InputError for this command: "oabench COMMAND: MESSAGE (see oabench COMMAND --help)".
   [[noreturn]] void Fail(const std::string& message) const;
+  // "expected one of the options of `oabench CMD --help`, got 'FLAG'".
+  [[noreturn]] void FailUnknownOption(const std::string& flag) const;
+  // "expected WHAT, got none" (a required argument that was not given).
+  [[noreturn]] void FailMissing(const std::string& what) const;
 
  private:
   std::string command_;

@@ -34,7 +34,7 @@ int RunListCommand(std::vector<std::string> arguments) {
     } else if (flag == "--parameters") {
       with_parameters = true;
     } else {
-      reader.Fail("unknown argument '" + flag + "'");
+      reader.FailUnknownOption(flag);
     }
   }
   std::cout << "avoiders:\n";

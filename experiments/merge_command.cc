@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "algorithms/input_error.h"
+#include "experiments/atomic_file.h"
 #include "experiments/command_line.h"
 #include "experiments/commands.h"
 #include "experiments/suite.h"
@@ -45,13 +46,13 @@ int RunMergeCommand(std::vector<std::string> arguments) {
     } else if (flag == "--no-plots") {
       plots = false;
     } else if (!flag.empty() && flag[0] == '-') {
-      reader.Fail("unknown option '" + flag + "'");
+      reader.FailUnknownOption(flag);
     } else {
       inputs.push_back(flag);
     }
   }
-  if (inputs.empty()) reader.Fail("missing the folders to merge");
-  if (!out_dir) reader.Fail("missing --out DIR");
+  if (inputs.empty()) reader.FailMissing("the result folders to merge");
+  if (!out_dir) reader.FailMissing("--out DIR");
 
   // Everything is read and checked before anything is written.
   std::vector<CsvRow> rows;
@@ -77,18 +78,28 @@ int RunMergeCommand(std::vector<std::string> arguments) {
   std::error_code error;
   fs::create_directories(*out_dir, error);
   if (!fs::is_directory(*out_dir, error)) {
-    throw InputError("--out '" + *out_dir + "': cannot create this folder");
+    throw InputError(
+        "--out '" + *out_dir +
+        "': expected a folder to write the results in, but it cannot be created (is it a file?)");
   }
-  for (const std::string& input : inputs) {
-    const fs::path traces = fs::path(input) / "traces";
-    if (!fs::is_directory(traces, error)) continue;
-    if (fs::equivalent(fs::path(input), fs::path(*out_dir), error)) continue;
-    fs::create_directories(fs::path(*out_dir) / "traces", error);
-    for (const auto& entry : fs::directory_iterator(traces)) {
-      fs::copy_file(entry.path(), fs::path(*out_dir) / "traces" / entry.path().filename(),
-                    fs::copy_options::overwrite_existing, error);
+  // Traces and the scenes' geometry (for the plots), each file copied whole or not at all; the
+  // temporaries of a killed run or merge are neither copied nor left behind.
+  for (const char* sub : {"traces", "scenes"}) {
+    const fs::path target = fs::path(*out_dir) / sub;
+    RemoveStaleTemporaries(target.string());
+    for (const std::string& input : inputs) {
+      const fs::path source = fs::path(input) / sub;
+      if (!fs::is_directory(source, error)) continue;
+      if (fs::equivalent(fs::path(input), fs::path(*out_dir), error)) continue;
+      fs::create_directories(target, error);
+      for (const auto& entry : fs::directory_iterator(source)) {
+        const std::string name = entry.path().filename().string();
+        if (!entry.is_regular_file() || IsTemporaryFileName(name)) continue;
+        CopyFileAtomically(entry.path().string(), (target / name).string());
+      }
     }
   }
+  RemoveStaleTemporaries(*out_dir);
   EpisodesHeader header =
       MakeEpisodesHeader(first.suite, first.suite_file, first.episodes,
                          rows.size() == first.episodes ? "all" : "merged (incomplete)");

@@ -127,14 +127,14 @@ int RunPlanCommand(std::vector<std::string> arguments) {
     } else if (flag == "--json") {
       json = true;
     } else if (!flag.empty() && flag[0] == '-') {
-      reader.Fail("unknown option '" + flag + "'");
+      reader.FailUnknownOption(flag);
     } else if (scene_path) {
       reader.Fail("one scene file expected, got a second: '" + flag + "'");
     } else {
       scene_path = flag;
     }
   }
-  if (!scene_path) reader.Fail("missing the scene file");
+  if (!scene_path) reader.FailMissing("a scene (a file, gen:NAME or barn:N)");
   settings.Validate();
   const Scene scene = BuildScene(ParseSceneSource(*scene_path));
   const CollisionWorld world(scene);

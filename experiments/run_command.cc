@@ -81,14 +81,14 @@ int RunRunCommand(std::vector<std::string> arguments) {
     } else if (flag == "--quiet") {
       options.progress = false;
     } else if (!flag.empty() && flag[0] == '-') {
-      reader.Fail("unknown option '" + flag + "'");
+      reader.FailUnknownOption(flag);
     } else if (suite_path) {
       reader.Fail("one suite file expected, got a second: '" + flag + "'");
     } else {
       suite_path = flag;
     }
   }
-  if (!suite_path) reader.Fail("missing the suite file");
+  if (!suite_path) reader.FailMissing("a suite file");
   const Suite suite = LoadSuite(*suite_path);
   options.out_dir = SuiteOutputDir(suite, out_dir);
   const SuiteRunResult result = RunSuite(suite, options);

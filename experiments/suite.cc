@@ -65,6 +65,62 @@ SceneSource CheckedSource(const YamlReader& reader, const YAML::Node& node, cons
   }
 }
 
+// "unknown THING 'X'; valid THINGs: A, B" (the registries' form) as "expected one of A, B, got
+// unknown THING 'X'", so that every suite message says what was expected first.
+std::string ExpectedForm(const std::string& message) {
+  if (message.rfind("unknown ", 0) != 0) return message;
+  const std::size_t semicolon = message.find("; ");
+  if (semicolon == std::string::npos) return message;
+  const std::size_t colon = message.find(": ", semicolon);
+  if (colon == std::string::npos) return message;
+  return "expected one of " + message.substr(colon + 2) + ", got " + message.substr(0, semicolon);
+}
+
+// ParameterTable's messages, "parameter 'NAME': expected ..." or "unknown parameter 'NAME'; ...":
+// {NAME, the rest} (the rest keeps "unknown parameter"), or {"", message} for any other.
+std::pair<std::string, std::string> SplitParameterMessage(const std::string& message) {
+  const std::string known = "parameter '";
+  const std::string unknown = "unknown parameter '";
+  const bool is_unknown = message.rfind(unknown, 0) == 0;
+  if (!is_unknown && message.rfind(known, 0) != 0) return {"", message};
+  const std::size_t start = (is_unknown ? unknown : known).size();
+  const std::size_t end = message.find('\'', start);
+  if (end == std::string::npos) return {"", message};
+  std::string name = message.substr(start, end - start);
+  if (is_unknown) return {name, ExpectedForm(message)};
+  const std::size_t rest = message.find(": ", end);
+  return {name, rest == std::string::npos ? message : message.substr(rest + 2)};
+}
+
+// Each generator parameter's value against its range, now, so that a bad one is named at its
+// place in the suite; rules that tie parameters together are checked when the scene is built.
+void CheckGeneratorValues(const YamlReader& reader, const YAML::Node& node, const std::string& key,
+                          const std::string& generator) {
+  const SceneGeneratorEntry* entry = FindSceneGenerator(generator);
+  if (entry == nullptr || node.IsNull()) return;  // CheckedSource names the unknown generator
+  const std::vector<GeneratorParameterInfo> infos = entry->parameters();
+  std::vector<double> values(infos.size());
+  ParameterTable table;
+  for (std::size_t i = 0; i < infos.size(); ++i) {
+    const GeneratorParameterInfo& info = infos[i];
+    if (info.integer) {
+      table.Integer(info.name, &values[i], info.min, info.max, info.help);
+    } else {
+      table.Real(info.name, &values[i], info.min, info.max, info.help);
+    }
+  }
+  const Fields fields(reader, node, key, {});
+  for (const auto& [name, value] : fields.entries()) {
+    try {
+      table.Set(name, value.Scalar());
+    } catch (const InputError& e) {
+      // The key path says which parameter.
+      reader.Fail(value, fields.Child(name),
+                  SplitParameterMessage(e.what()).second + " (generator '" + generator + "')");
+    }
+  }
+}
+
 void AddScene(const YamlReader& reader, const YAML::Node& node, const std::string& key,
               SuiteScene scene, std::vector<SuiteScene>* scenes, std::set<std::string>* seen) {
   if (!seen->insert(scene.id).second) {
@@ -188,6 +244,7 @@ void ParseSceneEntry(const YamlReader& reader, const YAML::Node& node, const std
     for (const auto& [k, v] : ParseAssignmentsMap(reader, *n, fields.Child("parameters"))) {
       overrides += (overrides.empty() ? "" : ",") + k + "=" + v;
     }
+    CheckGeneratorValues(reader, *n, fields.Child("parameters"), name);
   }
   for (const long long seed : seeds) {
     std::string text = "gen:" + name + ":seed=" + std::to_string(seed);

@@ -18,9 +18,11 @@
 
 #include "algorithms/input_error.h"
 #include "algorithms/registry.h"
+#include "environments/range_sensor.h"
 #include "experiments/atomic_file.h"
 #include "experiments/episode_report.h"
 #include "experiments/episode_runner.h"
+#include "experiments/scene_geometry_json.h"
 #include "experiments/suite_results.h"
 #include "experiments/trace_writer.h"
 
@@ -41,7 +43,10 @@ std::string Number(const std::optional<double>& value) {
 }
 
 // A file name for the key: readable, and unique through a hash suffix.
-std::string TraceFileName(const std::string& key) {
+// A file name for `key` (an episode key or a scene id): its characters kept where safe, '_'
+// elsewhere, and a hash of the whole key so different keys never share a name.
+// experiments/plots/plot_suite.py computes the same name for scene files (SafeFileName there).
+std::string SafeFileName(const std::string& key, const char* extension) {
   std::string name;
   for (const char c : key) {
     const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
@@ -55,7 +60,19 @@ std::string TraceFileName(const std::string& key) {
   }
   char suffix[20];
   std::snprintf(suffix, sizeof(suffix), "-%08llx", static_cast<unsigned long long>(hash >> 32));
-  return name + suffix + ".csv";
+  return name + suffix + extension;
+}
+
+std::string TraceFileName(const std::string& key) { return SafeFileName(key, ".csv"); }
+
+// The scene with the sensor settings a suite's variant overrides.
+Scene WithSensorVariant(const Scene& scene, const SensorVariant& variant) {
+  Scene out = scene;
+  if (variant.noise_stddev_m) out.sensor.noise_stddev_m = *variant.noise_stddev_m;
+  if (variant.dropout_probability) out.sensor.dropout_probability = *variant.dropout_probability;
+  if (variant.resolution_deg) out.sensor.resolution_deg = *variant.resolution_deg;
+  if (variant.range_m) out.sensor.range_m = *variant.range_m;
+  return out;
 }
 
 // The identity columns of an episode, with every other cell empty.
@@ -205,15 +222,8 @@ class SharedRun {
         const std::pair key{episode.scene, episode.variant};
         if (!world || world_key != key) {
           world.reset();
-          Scene variant_scene = scene;
-          const SensorVariant& variant = suite_.variants[episode.variant];
-          if (variant.noise_stddev_m) variant_scene.sensor.noise_stddev_m = *variant.noise_stddev_m;
-          if (variant.dropout_probability) {
-            variant_scene.sensor.dropout_probability = *variant.dropout_probability;
-          }
-          if (variant.resolution_deg) variant_scene.sensor.resolution_deg = *variant.resolution_deg;
-          if (variant.range_m) variant_scene.sensor.range_m = *variant.range_m;
-          world = std::make_unique<SimulatedWorld>(std::move(variant_scene));
+          world = std::make_unique<SimulatedWorld>(
+              WithSensorVariant(scene, suite_.variants[episode.variant]));
           world_key = key;
         }
         const EpisodeReference reference = Reference(episode.scene, *world);
@@ -355,32 +365,6 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
       ShardIndices(episodes.size(), options.shard_index, options.shard_count);
 
   std::error_code error;
-  // Nothing a user ran is lost: a complete or partial earlier result set in the folder is moved
-  // aside whole (DIR.previous-N) unless --resume asks to complete it.
-  if (!options.resume && fs::exists(fs::path(options.out_dir) / "episodes.csv", error)) {
-    fs::path folder = fs::path(options.out_dir).lexically_normal();
-    if (folder.filename().empty()) folder = folder.parent_path();
-    fs::path aside;
-    for (int n = 1;; ++n) {
-      aside = folder;
-      aside += ".previous-" + std::to_string(n);
-      if (!fs::exists(aside, error)) break;
-    }
-    fs::rename(folder, aside, error);
-    if (error) {
-      throw InputError("--out '" + options.out_dir +
-                       "': holds earlier results that could not be "
-                       "moved aside to " +
-                       aside.string() + " (" + error.message() +
-                       "); pass --resume or choose another --out");
-    }
-    std::cerr << "oabench run: earlier results in " << folder.string() << " moved to "
-              << aside.string() << "\n";
-  }
-  fs::create_directories(options.out_dir, error);
-  if (!fs::is_directory(options.out_dir, error)) {
-    throw InputError("--out '" + options.out_dir + "': cannot create this folder");
-  }
   const std::string csv_path = options.out_dir + "/episodes.csv";
   const EpisodesHeader header =
       MakeEpisodesHeader(suite.name, suite.file, episodes.size(), ShardText(options));
@@ -389,7 +373,7 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
   std::map<std::string, std::size_t> index_of_key;
   for (const SuiteEpisode& e : episodes) index_of_key.emplace(e.key, e.index);
   std::vector<CsvRow> kept;
-  if (fs::exists(csv_path, error)) {
+  if (options.resume && fs::exists(csv_path, error)) {
     EpisodesFile existing = ReadEpisodesFile(csv_path);
     if (!existing.header.suite.empty() && existing.header.suite != suite.name) {
       throw InputError(csv_path + ": holds suite '" + existing.header.suite + "', not '" +
@@ -427,13 +411,53 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
   for (const std::size_t i : todo) {
     const std::size_t s = episodes[i].scene;
     if (scenes[s]) continue;
+    scenes[s] = BuildScene(suite.scenes[s].source);  // its errors name the scene already
+  }
+  // Every sensor variant must give each of its scenes a sensor with rays.
+  for (const std::size_t i : todo) {
+    const SuiteEpisode& episode = episodes[i];
     try {
-      scenes[s] = BuildScene(suite.scenes[s].source);
+      ValidateSensorGrid(
+          WithSensorVariant(*scenes[episode.scene], suite.variants[episode.variant]).sensor);
     } catch (const InputError& e) {
-      throw InputError("scene '" + suite.scenes[s].id + "': " + e.what());
+      throw InputError((suite.file.empty() ? std::string("suite") : suite.file) +
+                       ": sensor_variants[" + std::to_string(episode.variant) + "] ('" +
+                       suite.variants[episode.variant].name + "') on scene '" +
+                       suite.scenes[episode.scene].id + "': " + e.what());
     }
   }
 
+  // Only now, with the suite's every scene and variant known to be good, is the folder touched.
+  // Nothing a user ran is lost: a complete or partial earlier result set in the folder is moved
+  // aside whole (DIR.previous-N) unless --resume asks to complete it.
+  if (!options.resume && fs::exists(fs::path(options.out_dir) / "episodes.csv", error)) {
+    fs::path folder = fs::path(options.out_dir).lexically_normal();
+    if (folder.filename().empty()) folder = folder.parent_path();
+    fs::path aside;
+    for (int n = 1;; ++n) {
+      aside = folder;
+      aside += ".previous-" + std::to_string(n);
+      if (!fs::exists(aside, error)) break;
+    }
+    fs::rename(folder, aside, error);
+    if (error) {
+      throw InputError("--out '" + options.out_dir +
+                       "': holds earlier results that could not be "
+                       "moved aside to " +
+                       aside.string() + " (" + error.message() +
+                       "); pass --resume or choose another --out");
+    }
+    std::cerr << "oabench run: earlier results in " << folder.string() << " moved to "
+              << aside.string() << "\n";
+  }
+  fs::create_directories(options.out_dir, error);
+  if (!fs::is_directory(options.out_dir, error)) {
+    throw InputError(
+        "--out '" + options.out_dir +
+        "': expected a folder to write the results in, but it cannot be created (is it a file?)");
+  }
+  // Temporaries of a killed earlier run (the folder is being resumed or was just created).
+  for (const char* sub : {"", "/traces", "/scenes"}) RemoveStaleTemporaries(options.out_dir + sub);
   // The file is rewritten with the kept rows (dropping a truncated line), then appended to.
   WriteEpisodesFile(csv_path, header, kept);
   std::ofstream csv(csv_path, std::ios::binary | std::ios::app);
@@ -442,6 +466,15 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
   if (suite.keep_traces) {
     traces_dir = options.out_dir + "/traces";
     fs::create_directories(traces_dir, error);
+    // The scenes' geometry beside the traces, so the plots can draw the obstacles under the
+    // trajectories (experiments/plots/plot_suite.py). Small: the suites' scenes are primitives.
+    const std::string scenes_dir = options.out_dir + "/scenes";
+    fs::create_directories(scenes_dir, error);
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+      if (!scenes[s]) continue;
+      WriteFileAtomically(scenes_dir + "/" + SafeFileName(suite.scenes[s].id, ".json"),
+                          [&](std::ostream& out) { WriteSceneGeometryJson(*scenes[s], out); });
+    }
   }
 
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

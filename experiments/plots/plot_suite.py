@@ -3,9 +3,11 @@
 
 usage: plot_suite.py DIR [--max-scenes N]
 
-Reads DIR/episodes.csv, DIR/summary.csv and the per-episode traces DIR/traces/*.csv (when the
-suite kept them) and writes DIR/plots/:
-  trajectories_<scene>.png  top (x-y) and side (x-z) views, every avoider overlaid
+Reads DIR/episodes.csv, DIR/summary.csv, the per-episode traces DIR/traces/*.csv and the scenes'
+geometry DIR/scenes/*.json (both when the suite kept traces) and writes DIR/plots/:
+  trajectories_<scene>.png  top (x-y) and side (x-z) views, every avoider overlaid on the
+                            obstacles (dark: those reaching into the heights, resp. the y band,
+                            the robots passed through)
   velocity_<scene>.png      v and w over time per avoider (as the thesis' figures 4.1-4.4)
   success_rates.png         success rate per scene family and avoider, with 95% Wilson intervals
 Only the first repetition of the first sensor variant of each (scene, avoider) is drawn.
@@ -20,6 +22,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import scene_drawing  # noqa: E402
 
 
 def read_csv(path):
@@ -38,6 +43,22 @@ def number(text):
 
 def safe_name(text):
     return re.sub(r"[^A-Za-z0-9._=-]+", "_", text).strip("_") or "scene"
+
+
+def safe_file_name(key, extension):
+    """The name experiments/suite_runner.cc gives a scene's file (SafeFileName there): safe
+    characters kept, '_' elsewhere, and the top 32 bits of the key's FNV-1a 64 hash."""
+    safe = set(b"abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.=")
+    name = "".join(chr(b) if b in safe else "_" for b in key.encode())
+    h = 0xcbf29ce484222325
+    for byte in key.encode():
+        h = ((h ^ byte) * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
+    return "%s-%08x%s" % (name, h >> 32, extension)
+
+
+def load_scene(directory, scene):
+    path = os.path.join(directory, "scenes", safe_file_name(scene, ".json"))
+    return scene_drawing.load(path) if os.path.exists(path) else None
 
 
 def read_trace(path):
@@ -71,6 +92,8 @@ def first_episodes_per_scene(episodes, max_scenes):
 def plot_scene(directory, out, scene, entries):
     fig, (top, side) = plt.subplots(1, 2, figsize=(12, 5))
     vfig, (vax, wax) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    geometry = load_scene(directory, scene)
+    heights, widths = [], []  # z and y the robots passed through, for the views' bands
     for avoider, row in entries:
         trace_path = os.path.join(directory, row["trace_file"])
         if not os.path.exists(trace_path):
@@ -78,6 +101,8 @@ def plot_scene(directory, out, scene, entries):
         t = read_trace(trace_path)
         if not t["time_s"]:
             continue
+        heights += [min(t["z_m"]), max(t["z_m"])]
+        widths += [min(t["y_m"]), max(t["y_m"])]
         label = "%s (%s)" % (avoider, row["outcome"])
         line, = top.plot(t["x_m"], t["y_m"], label=label)
         side.plot(t["x_m"], t["z_m"], color=line.get_color())
@@ -87,6 +112,13 @@ def plot_scene(directory, out, scene, entries):
             ax.plot(t["x_m"][-1], t[vertical][-1], "x", color=line.get_color())
         vax.plot(t["time_s"], t["speed_mps"], label=label)
         wax.plot(t["time_s"], t["turn_rate_radps"], label=label)
+    if geometry is not None:
+        radius = geometry.get("robot_radius_m", 0.0)
+        start = geometry["start_W"]
+        z_band = (min(heights, default=start[2]) - radius, max(heights, default=start[2]) + radius)
+        y_band = (min(widths, default=start[1]) - radius, max(widths, default=start[1]) + radius)
+        scene_drawing.draw_scene(top, geometry, view="top", band=z_band, zorder=0)
+        scene_drawing.draw_scene(side, geometry, view="side", band=y_band, zorder=0)
     for ax, ylabel, title in ((top, "y [m]", "top view"), (side, "z [m]", "side view")):
         ax.set_xlabel("x [m]")
         ax.set_ylabel(ylabel)

@@ -93,17 +93,17 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
     std::string arguments;
     std::string message;
   } cases[] = {
-      {"episode " + wall, "missing --avoider"},
-      {"episode --avoider straight", "missing the scene file"},
+      {"episode " + wall, "expected --avoider NAME, got none"},
+      {"episode --avoider straight", "expected a scene (a file, gen:NAME or barn:N), got none"},
       {"episode " + wall + " --avoider warp", "unknown avoider 'warp'"},
       {"episode " + wall + " --avoider straight --set speed=2", "unknown parameter 'speed'"},
       {"episode " + wall + " --avoider straight --seed -1", "--seed"},
       {"episode " + wall + " --avoider straight --motion-law diff",
        "--motion-law: expected heading or holonomic, got 'diff'"},
       {"episode /nonexistent.yaml --avoider straight", "/nonexistent.yaml"},
-      {"episode " + wall + " --avoider straight --bogus", "unknown option '--bogus'"},
+      {"episode " + wall + " --avoider straight --bogus", "got '--bogus'"},
       {"episode " + wall + " --avoider straight --trace /nonexistent/dir/t.csv", "does not exist"},
-      {"frobnicate", "unknown command 'frobnicate'"},
+      {"frobnicate", "expected a command (list, episode, plan, run, merge, step, replay), got 'frobnicate'"},
   };
   for (const auto& c : cases) {
     const bool has_trace = c.arguments.find("--trace") != std::string::npos;

@@ -1,0 +1,7 @@
+# A valid scene for the suite and command-line cases (they are bad elsewhere).
+name: ok
+sensor: { resolution_deg: 12, range: 4 }
+start: { position: [0, 0, 1] }
+goal: { position: [2, 0, 1] }
+bounds: { min: [-1, -2, 0], max: [3, 2, 2] }
+time_limit: 4

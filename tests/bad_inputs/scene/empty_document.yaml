@@ -1,0 +1,1 @@
+# bad: nothing but this comment

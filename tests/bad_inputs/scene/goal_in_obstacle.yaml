@@ -1,0 +1,8 @@
+# bad: the goal inside a sphere
+name: goal-in-obstacle
+sensor: { resolution_deg: 12, range: 4 }
+start: { position: [0, 0, 1] }
+goal: { position: [2, 0, 1] }
+bounds: { min: [-1, -2, 0], max: [3, 2, 2] }
+obstacles:
+  - sphere: { center: [2, 0, 1], radius: 0.3 }

@@ -1,0 +1,6 @@
+# bad: the goal above the bounds
+name: goal-outside
+sensor: { resolution_deg: 12, range: 4 }
+start: { position: [0, 0, 1] }
+goal: { position: [2, 0, 9] }
+bounds: { min: [-1, -2, 0], max: [3, 2, 2] }

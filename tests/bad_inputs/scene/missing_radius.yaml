@@ -1,0 +1,8 @@
+# bad: a sphere without its radius
+name: missing-radius
+sensor: { resolution_deg: 12, range: 4 }
+start: { position: [0, 0, 1] }
+goal: { position: [2, 0, 1] }
+bounds: { min: [-1, -2, 0], max: [3, 2, 2] }
+obstacles:
+  - sphere: { center: [1, 1, 1] }

@@ -1,0 +1,6 @@
+# bad: .nan as the goal tolerance
+name: nan-tolerance
+sensor: { resolution_deg: 12, range: 4 }
+start: { position: [0, 0, 1] }
+goal: { position: [2, 0, 1], tolerance: .nan }
+bounds: { min: [-1, -2, 0], max: [3, 2, 2] }

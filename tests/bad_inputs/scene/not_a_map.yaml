@@ -1,0 +1,3 @@
+# bad: a sequence where the scene's map belongs
+- name
+- start

@@ -1,0 +1,7 @@
+# bad: .inf is not a finite number
+name: not-finite
+sensor: { resolution_deg: 12, range: 4 }
+start: { position: [0, 0, 1] }
+goal: { position: [2, 0, 1] }
+bounds: { min: [-1, -2, 0], max: [3, 2, 2] }
+time_limit: .inf

@@ -1,0 +1,7 @@
+# bad: a control period beyond 10 s
+name: period
+control: { period: 20 }
+sensor: { resolution_deg: 12, range: 4 }
+start: { position: [0, 0, 1] }
+goal: { position: [2, 0, 1] }
+bounds: { min: [-1, -2, 0], max: [3, 2, 2] }

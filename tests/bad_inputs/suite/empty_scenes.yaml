@@ -1,0 +1,4 @@
+# bad: an empty scene list
+name: empty-scenes
+scenes: []
+avoiders: [straight]

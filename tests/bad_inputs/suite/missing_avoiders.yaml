@@ -1,0 +1,3 @@
+# bad: no avoiders
+name: missing-avoiders
+scenes: [../ok_scene.yaml]

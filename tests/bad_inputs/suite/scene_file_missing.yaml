@@ -1,0 +1,4 @@
+# bad: a scene file that is not there
+name: scene-missing
+scenes: [nowhere.yaml]
+avoiders: [straight]

@@ -1,0 +1,4 @@
+# bad: the same scene twice
+name: repeated
+scenes: [../ok_scene.yaml, ../ok_scene.yaml]
+avoiders: [straight]
