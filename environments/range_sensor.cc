@@ -12,6 +12,7 @@
 #include <string>
 
 #include "algorithms/input_error.h"
+#include "environments/random_draws.h"
 
 namespace oabench {
 namespace {
@@ -397,17 +398,16 @@ void RangeSensor::Scan(const Eigen::Vector3d& position_W, const Eigen::Matrix3d&
   points_R->reserve(rays_R_.size());
   const bool drops = spec_.dropout_probability > 0.0;
   const bool noisy = spec_.noise_stddev_m > 0.0;
-  // Made per scan so that no cached draw carries over from one scan to the next.
-  std::bernoulli_distribution dropout(spec_.dropout_probability);
-  std::normal_distribution<double> noise(0.0, noisy ? spec_.noise_stddev_m : 1.0);
   for (size_t k = 0; k < rays_R_.size(); ++k) {
     if (!(ranges[k] < range_m)) {
       ranges[k] = kInfinity;
       continue;
     }
-    if (drops && dropout(rng)) continue;
+    if (drops && Bernoulli(rng, spec_.dropout_probability)) continue;
     double measured_m = ranges[k];
-    if (noisy) measured_m = std::clamp(measured_m + noise(rng), 0.0, range_m);
+    if (noisy) {
+      measured_m = std::clamp(measured_m + Gaussian(rng, spec_.noise_stddev_m), 0.0, range_m);
+    }
     points_R->push_back(measured_m * rays[k]);
   }
   last_faults_ = InjectSensorFaults(spec_.faults, rays_R_, rng, points_R);

@@ -65,7 +65,8 @@ class RangeSensor {
   // Casts every ray from the robot at (position_W, R_WR) (R_WR's columns are the robot's axes in
   // the world) and writes the hit points, robot frame, to `points_R` (cleared first; rays that hit
   // nothing closer than range_m give no point) in ray order. Range noise (Gaussian, clamped to
-  // [0, range_m]) and dropout draw from `rng`, one dropout draw then one noise draw per hit ray
+  // [0, range_m]) and dropout draw from `rng` (environments/random_draws.h: the same draws with
+  // every standard library), one dropout draw then one noise draw (two numbers) per hit ray
   // (each only when enabled), so a seeded generator repeats a scan exactly. Keeps its buffers:
   // no heap allocation in steady state when `points_R` is reused. Throws std::invalid_argument
   // for a non-finite pose.

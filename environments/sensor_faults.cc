@@ -6,6 +6,7 @@
 
 #include "algorithms/input_error.h"
 #include "algorithms/parameters.h"
+#include "environments/random_draws.h"
 
 namespace oabench {
 
@@ -47,8 +48,7 @@ SensorFaultCounts InjectSensorFaults(const SensorFaultSpec& spec,
                                      std::vector<Eigen::Vector3d>* points_R) {
   SensorFaultCounts counts;
   if (!spec.any()) return counts;
-  if (spec.empty_scan_probability > 0.0 &&
-      std::bernoulli_distribution(spec.empty_scan_probability)(rng)) {
+  if (spec.empty_scan_probability > 0.0 && Bernoulli(rng, spec.empty_scan_probability)) {
     points_R->clear();
     counts.empty_scans = 1;
     return counts;
@@ -56,13 +56,11 @@ SensorFaultCounts InjectSensorFaults(const SensorFaultSpec& spec,
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   constexpr double kInf = std::numeric_limits<double>::infinity();
   if (spec.nan_probability > 0.0 || spec.inf_probability > 0.0) {
-    std::bernoulli_distribution nan(spec.nan_probability);
-    std::bernoulli_distribution inf(spec.inf_probability);
     for (Eigen::Vector3d& p : *points_R) {
-      if (spec.nan_probability > 0.0 && nan(rng)) {
+      if (spec.nan_probability > 0.0 && Bernoulli(rng, spec.nan_probability)) {
         p = Eigen::Vector3d::Constant(kNaN);
         ++counts.nan_points;
-      } else if (spec.inf_probability > 0.0 && inf(rng)) {
+      } else if (spec.inf_probability > 0.0 && Bernoulli(rng, spec.inf_probability)) {
         // Along the point's own ray: +Inf in its largest component keeps the direction readable.
         Eigen::Index axis = 0;
         p.cwiseAbs().maxCoeff(&axis);
@@ -72,11 +70,9 @@ SensorFaultCounts InjectSensorFaults(const SensorFaultSpec& spec,
     }
   }
   if (spec.spike_probability > 0.0) {
-    std::bernoulli_distribution spike(spec.spike_probability);
-    std::uniform_real_distribution<double> range(spec.spike_min_range_m, spec.spike_max_range_m);
     for (const Eigen::Vector3d& ray : rays_R) {
-      if (!spike(rng)) continue;
-      points_R->push_back(range(rng) * ray);
+      if (!Bernoulli(rng, spec.spike_probability)) continue;
+      points_R->push_back(Uniform(rng, spec.spike_min_range_m, spec.spike_max_range_m) * ray);
       ++counts.spikes;
     }
   }

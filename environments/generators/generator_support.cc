@@ -80,13 +80,6 @@ void AddEnclosure(const Enclosure& enclosure, Scene* scene) {
   }
 }
 
-double Uniform(std::mt19937_64& rng, double lo, double hi) {
-  // std::uniform_real_distribution's algorithm is implementation-defined; this one is fixed so
-  // that a seed gives the same scene with every standard library.
-  const double unit = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-  return lo + (hi - lo) * unit;
-}
-
 Eigen::Matrix3d RandomRotation(std::mt19937_64& rng) {
   // Uniform on SO(3) (Shoemake's method).
   const double u1 = Uniform(rng, 0, 1);

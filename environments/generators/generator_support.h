@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "algorithms/parameters.h"
+#include "environments/random_draws.h"
 #include "environments/scene.h"
 #include "environments/scene_source.h"
 
@@ -39,8 +40,7 @@ struct Enclosure {
 };
 void AddEnclosure(const Enclosure& enclosure, Scene* scene);
 
-// A uniform draw in [lo, hi].
-double Uniform(std::mt19937_64& rng, double lo, double hi);
+// Random draws: Uniform(rng, lo, hi) and the others of environments/random_draws.h.
 // A uniformly random rotation (from a random unit quaternion).
 Eigen::Matrix3d RandomRotation(std::mt19937_64& rng);
 

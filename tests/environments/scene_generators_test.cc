@@ -147,7 +147,7 @@ TEST(SceneGenerators, ParametersInRangeGiveAValidSceneOrAnInputError) {
         const int pick = static_cast<int>(rng() % 4);
         double v = pick == 0   ? info.min
                    : pick == 1 ? info.max
-                               : info.min + (info.max - info.min) * generators::Uniform(rng, 0, 1);
+                               : info.min + (info.max - info.min) * UniformUnit(rng);
         if (pick == 3) v = info.default_value;
         if (info.integer) v = std::round(v);
         // Keep big families small enough for a test.
