@@ -1,8 +1,19 @@
-// ORM stage benchmarks (Google Benchmark): the sector matrix build, candidate generation, the
-// tunnel checks and the whole selection apart, and the whole `orm` avoider's Step(), on a full
-// 3 deg scan of a cluttered synthetic scene and on 1k, 10k and 100k raw points. A global
-// operator new counter reports the heap allocations per iteration in steady state
-// (allocs_per_iter; it should be 0).
+// ORM stage benchmarks (Google Benchmark). Every stage apart and the whole `orm` avoider's
+// Step(), each on the full 3 deg scan of the cluttered synthetic scene (`.../scan`), on 1k, 10k
+// and 100k raw points of that scene (->Complexity() over the raw point count; the stages after
+// the sector matrix see its occupied sectors only, so they flatten out) and, where it is the
+// worst case, on the tight box (`/-1`):
+//   BM_SectorMatrixBuild           sector matrix (spec section 1)
+//   BM_CandidateGeneration         sub goal candidates, full ordered and merged list (step 1)
+//   BM_TunnelPrepare               the tunnel checker's spatial hash of one step
+//   BM_TunnelChecksOfOneSelection  the Appendix A checks one selection runs (goal, then the tried
+//                                  candidates), without the hash and the candidates
+//   BM_Select                      the whole selection (hash, goal check, candidates, checks)
+//   BM_BuildAndSelect              the front of the ORM: sector matrix + selection
+//   BM_DirectionSolve              the direction stage: constraints, subspaces and combination
+//   BM_AvoiderStep                 the whole Step()
+// A global operator new counter reports the heap allocations per iteration in steady state
+// (allocs_per_iter; it should be 0 everywhere).
 
 #include <benchmark/benchmark.h>
 
@@ -41,6 +52,12 @@ void Timed(benchmark::State& state, Body body) {
       static_cast<double>(g_allocations.load() - before) / std::max<long long>(1, iterations);
 }
 
+// Registers 1k, 10k and 100k raw points with a complexity fit over the point count, and the scan
+// (argument 0) under its own name, outside the fit.
+void RawAndScan(benchmark::internal::Benchmark* b) {
+  b->Arg(1000)->Arg(10000)->Arg(100000)->Complexity();
+}
+
 // Argument 0 is the full 3 deg scan of the cluttered scene, -1 the tight box, others raw cloud
 // sizes.
 void BM_SectorMatrixBuild(benchmark::State& state) {
@@ -57,28 +74,35 @@ BENCHMARK(BM_SectorMatrixBuild)->Arg(1000)->Arg(10000)->Arg(100000)->Complexity(
 BENCHMARK(BM_SectorMatrixBuild)->Name("BM_SectorMatrixBuild/scan")->Arg(0);
 
 void BM_CandidateGeneration(benchmark::State& state) {
+  const auto& points = Input(static_cast<int>(state.range(0)));
   SectorMatrix sectors;
-  sectors.Build(Input(static_cast<int>(state.range(0))));
+  sectors.Build(points);
   SubgoalSelector selector;
   Timed(state, [&] { selector.GenerateCandidates(sectors, kGoal, kR); });
   state.counters["candidates"] = static_cast<double>(selector.candidates().size());
   state.counters["raw_candidates"] = selector.raw_candidate_count();
+  state.SetComplexityN(static_cast<int64_t>(points.size()));
 }
-BENCHMARK(BM_CandidateGeneration)->Arg(0)->Arg(100000);
+BENCHMARK(BM_CandidateGeneration)->Apply(RawAndScan);
+BENCHMARK(BM_CandidateGeneration)->Name("BM_CandidateGeneration/scan")->Arg(0);
 
 void BM_TunnelPrepare(benchmark::State& state) {
+  const auto& points = Input(static_cast<int>(state.range(0)));
   SectorMatrix sectors;
-  sectors.Build(Input(static_cast<int>(state.range(0))));
+  sectors.Build(points);
   TunnelChecker checker;
   Timed(state, [&] { checker.Prepare(sectors.points(), kR); });
+  state.SetComplexityN(static_cast<int64_t>(points.size()));
 }
-BENCHMARK(BM_TunnelPrepare)->Arg(0);
+BENCHMARK(BM_TunnelPrepare)->Apply(RawAndScan);
+BENCHMARK(BM_TunnelPrepare)->Name("BM_TunnelPrepare/scan")->Arg(0);
 
 // The tunnel checks of one selection (goal then candidates up to the first POSITIVE), without
 // the hash build and the candidate generation.
 void BM_TunnelChecksOfOneSelection(benchmark::State& state) {
+  const auto& points = Input(static_cast<int>(state.range(0)));
   SectorMatrix sectors;
-  sectors.Build(Input(static_cast<int>(state.range(0))));
+  sectors.Build(points);
   SubgoalSelector selector;
   TargetSelection selection;
   selector.Select(sectors, kGoal, kR, &selection);
@@ -92,18 +116,23 @@ void BM_TunnelChecksOfOneSelection(benchmark::State& state) {
   });
   state.counters["tunnel_checks"] = selection.tunnel_checks;
   state.counters["candidates"] = selection.candidates;
+  state.SetComplexityN(static_cast<int64_t>(points.size()));
 }
+BENCHMARK(BM_TunnelChecksOfOneSelection)->Apply(RawAndScan);
 BENCHMARK(BM_TunnelChecksOfOneSelection)->Arg(0)->Arg(-1);
 
 void BM_Select(benchmark::State& state) {
+  const auto& points = Input(static_cast<int>(state.range(0)));
   SectorMatrix sectors;
-  sectors.Build(Input(static_cast<int>(state.range(0))));
+  sectors.Build(points);
   SubgoalSelector selector;
   TargetSelection selection;
   Timed(state, [&] { selector.Select(sectors, kGoal, kR, &selection); });
   state.counters["tunnel_checks"] = selection.tunnel_checks;
   state.counters["kind"] = static_cast<double>(selection.kind);
+  state.SetComplexityN(static_cast<int64_t>(points.size()));
 }
+BENCHMARK(BM_Select)->Apply(RawAndScan);
 BENCHMARK(BM_Select)->Arg(0)->Arg(-1);
 
 // Sector matrix build and selection from raw points.
@@ -118,14 +147,17 @@ void BM_BuildAndSelect(benchmark::State& state) {
   });
   state.SetComplexityN(static_cast<int64_t>(points.size()));
 }
-BENCHMARK(BM_BuildAndSelect)->Arg(1000)->Arg(10000)->Arg(100000)->Complexity();
+BENCHMARK(BM_BuildAndSelect)->Apply(RawAndScan);
 BENCHMARK(BM_BuildAndSelect)->Name("BM_BuildAndSelect/scan")->Arg(0);
+BENCHMARK(BM_BuildAndSelect)->Name("BM_BuildAndSelect/tight_box")->Arg(-1);
 
-// The direction stage alone on the sector points of the scan (0), the tight box (-1) and the
-// thesis-like tube (the avoider's target is the goal here: no selection).
+// The direction stage alone (constraints, subspaces, combination) on the sector points of the
+// scan (0), the tight box (-1) and the raw clouds. The target is the goal here (no selection),
+// so the figures stay comparable with the earlier ones README.md cites.
 void BM_DirectionSolve(benchmark::State& state) {
+  const auto& points = Input(static_cast<int>(state.range(0)));
   SectorMatrix sectors;
-  sectors.Build(Input(static_cast<int>(state.range(0))));
+  sectors.Build(points);
   DirectionSolver solver;
   DirectionSolution solution;
   Timed(state, [&] {
@@ -135,7 +167,9 @@ void BM_DirectionSolve(benchmark::State& state) {
   state.counters["case"] = solution.case_number;
   state.counters["points"] = solution.used_points;
   state.counters["shape_cones"] = solver.shape_cone_count();
+  state.SetComplexityN(static_cast<int64_t>(points.size()));
 }
+BENCHMARK(BM_DirectionSolve)->Apply(RawAndScan);
 BENCHMARK(BM_DirectionSolve)->Arg(0)->Arg(-1);
 
 // The whole `orm` avoider (ORM-B's direction stage included).
@@ -155,7 +189,7 @@ void BM_AvoiderStep(benchmark::State& state) {
   state.counters["tunnel_checks"] = avoider.selection().tunnel_checks;
   state.SetComplexityN(static_cast<int64_t>(points.size()));
 }
-BENCHMARK(BM_AvoiderStep)->Arg(1000)->Arg(10000)->Arg(100000)->Complexity();
+BENCHMARK(BM_AvoiderStep)->Apply(RawAndScan);
 BENCHMARK(BM_AvoiderStep)->Name("BM_AvoiderStep/scan")->Arg(0);
 BENCHMARK(BM_AvoiderStep)->Name("BM_AvoiderStep/tight_box")->Arg(-1);
 

@@ -3,9 +3,12 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
+#include "algorithms/orm/direction_fast_math.h"
 #include "algorithms/orm/sphere_geometry.h"
 
 namespace oabench::orm {
@@ -24,11 +27,12 @@ using sphere::SafeAcos;
 // computed to about 1e-15; 1e-10 rad keeps it on "its" boundary without admitting real
 // interior points.
 constexpr double kOnBoundaryTol = 1e-10;
-// Margin of the coarse raster pass, in angle and in azimuth: above the error of FastAcos
-// (< 7e-5 rad) in the fine raster plus that in the coarse one, so that a block marked full holds
-// only cells the fine raster marks, and a skipped row holds no cell outside full blocks that the
-// fine raster would mark.
+// Margin of the raster's row skip, in azimuth: above the error of FastAcos (< 7e-5 rad), so the
+// column range a cone can reach holds every cell the fine raster marks for it.
 constexpr double kCoarseMarginRad = 2e-4;
+// Rows of up to this many 64-bit words are tested with the reach mask held in registers.
+constexpr int kRegisterWords = 3;
+constexpr double kFastAcosErrorRad = 1e-4;  // above FastAcos's 7e-5 rad
 
 }  // namespace
 
@@ -59,273 +63,165 @@ DirectionSolver::DirectionSolver(const Options& options) : options_(options) {
                                                  row_cos_[j] * std::sin(theta), row_sin_[j]);
     }
   }
+  // One bitset row per grid row and subspace; valid_ masks the bits of real columns.
+  words_ = (cols_ + 63) / 64;
+  valid_.assign(words_, 0);
+  for (int k = 0; k < cols_; ++k) valid_[k >> 6] |= uint64_t{1} << (k & 63);
+  mask_.assign(std::max(words_, kRegisterWords), 0);
   for (int g = 0; g < 4; ++g) {
-    cover_[g].assign(static_cast<size_t>(rows_) * cols_, 0);
-    row_full_[g].assign(rows_ + 1, 0);
-  }
-  diff_.assign(static_cast<size_t>(rows_) * (cols_ + 1), 0);
-  // Blocks of about 12 deg at the default resolution; none when no small block size divides the
-  // row count.
-  for (int size : {6, 5, 4, 3}) {
-    if (options_.coarse_raster && rows_ % size == 0 && rows_ / size >= 2) {
-      block_ = size;
-      break;
-    }
-  }
-  if (block_ > 1) {
-    block_rows_ = rows_ / block_;
-    block_cols_ = cols_ / block_;
-    for (auto* table :
-         {&block_sin_, &block_inv_cos_, &block_tan_, &block_cos_m_, &block_sin_m_, &block_m_}) {
-      table->resize(block_rows_);
-    }
-    for (int jb = 0; jb < block_rows_; ++jb) {
-      const double psi = kPi / 2 - (jb + 0.5) * block_ * row_step_;
-      const double theta = -kPi + 0.5 * block_ * col_step_;
-      const Eigen::Vector3d ref(std::cos(psi) * std::cos(theta), std::cos(psi) * std::sin(theta),
-                                std::sin(psi));
-      // Every block of a block row is the first one turned about e_z: one rho per block row.
-      double rho = 0.0;
-      for (int j = jb * block_; j < (jb + 1) * block_; ++j) {
-        for (int k = 0; k < block_; ++k)
-          rho = std::max(rho, SafeAcos(ref.dot(CellDirection(j, k))));
-      }
-      const double m = rho + 1e-9 + kCoarseMarginRad;
-      block_sin_[jb] = std::sin(psi);
-      block_inv_cos_[jb] = 1.0 / std::cos(psi);
-      block_tan_[jb] = std::tan(psi);
-      block_m_[jb] = m;
-      block_cos_m_[jb] = std::cos(m);
-      block_sin_m_[jb] = std::sin(m);
-    }
-    block_min_m_ = *std::min_element(block_m_.begin(), block_m_.end());
-    block_diff_.assign(static_cast<size_t>(block_rows_) * (block_cols_ + 1), 0);
-    block_prefix_.assign(static_cast<size_t>(block_rows_) * (block_cols_ + 1), 0);
-    block_row_full_.assign(block_rows_, 0);
+    bits_[g].assign(static_cast<size_t>(rows_) * words_ + kRegisterWords, 0);
   }
 }
 
-void DirectionSolver::PruneContainedCones() {
-  // Buckets of about 4 deg in azimuth and elevation over the cone axes; containment is tested
-  // against the cones of the 3 x 3 buckets around each axis.
-  constexpr int kBucketRows = 45;
-  constexpr int kBucketCols = 90;
-  const int n = constraint_count_;
-  bucket_start_.assign(kBucketRows * kBucketCols + 1, 0);
-  bucket_of_.resize(n);
-  contained_.assign(n, 0);
-  bucket_max_gamma_.assign(kBucketRows * kBucketCols, -1.0);
-  auto bucket_row = [&](double psi) {
-    return std::clamp(static_cast<int>((kPi / 2 - psi) / kPi * kBucketRows), 0, kBucketRows - 1);
-  };
-  for (int i = 0; i < n; ++i) {
-    const int r = bucket_row(cones_[i].psi);
-    const int c = std::clamp(static_cast<int>((cones_[i].theta + kPi) / (2 * kPi) * kBucketCols), 0,
-                             kBucketCols - 1);
-    bucket_of_[i] = r * kBucketCols + c;
-    ++bucket_start_[bucket_of_[i] + 1];
-    bucket_max_gamma_[bucket_of_[i]] =
-        std::max(bucket_max_gamma_[bucket_of_[i]], constraints_[i].gamma_rad);
-  }
-  for (int b = 0; b < kBucketRows * kBucketCols; ++b) bucket_start_[b + 1] += bucket_start_[b];
-  // Per-bucket write cursors, kept in a scratch buffer.
-  near_cones_.assign(bucket_start_.begin(), bucket_start_.end() - 1);
-  // The cones in bucket order, compact, so that the 3 x 3 scan below reads contiguous memory.
-  prune_cones_.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const int slot = near_cones_[bucket_of_[i]]++;
-    const MotionConstraint& c = constraints_[i];
-    prune_cones_[slot] = {c.u_o.x(),
-                          c.u_o.y(),
-                          c.u_o.z(),
-                          c.gamma_rad,
-                          c.cos_gamma,
-                          c.sin_gamma,
-                          static_cast<int>(c.subspace),
-                          i};
-  }
-  // Largest gamma first within each bucket: the scan for a container of cone i then stops at the
-  // first cone with a smaller gamma (which cannot contain it).
-  for (int b = 0; b < kBucketRows * kBucketCols; ++b) {
-    if (bucket_start_[b + 1] - bucket_start_[b] < 2) continue;
-    std::sort(prune_cones_.begin() + bucket_start_[b], prune_cones_.begin() + bucket_start_[b + 1],
-              [](const PruneCone& a, const PruneCone& b) {
-                return a.gamma > b.gamma || (a.gamma == b.gamma && a.index < b.index);
-              });
-  }
-  for (int slot_i = 0; slot_i < n; ++slot_i) {
-    const PruneCone ci = prune_cones_[slot_i];
-    const int i = ci.index;
-    const int r0 = bucket_of_[i] / kBucketCols;
-    const int c0 = bucket_of_[i] % kBucketCols;
-    bool contained = false;
-    const double psi_i = cones_[i].psi;
-    for (int dr = -1; dr <= 1 && !contained; ++dr) {
-      const int r = r0 + dr;
-      if (r < 0 || r >= kBucketRows) continue;
-      // Containment needs gamma_j - gamma_i >= angle(u_i, u_j) >= |psi_i - psi_j|, and psi_j
-      // lies in bucket row r's band: a bucket whose largest gamma is too small is skipped
-      // (a skip only ever keeps a cone, which is always exact).
-      const double band_hi = kPi / 2 - r * (kPi / kBucketRows);
-      const double band_lo = band_hi - kPi / kBucketRows;
-      const double gap = std::max({0.0, band_lo - psi_i, psi_i - band_hi}) - 1e-9;
-      for (int dc = -1; dc <= 1 && !contained; ++dc) {
-        const int c = c0 + dc;
-        const int bucket = r * kBucketCols + (c < 0              ? c + kBucketCols
-                                              : c >= kBucketCols ? c - kBucketCols
-                                                                 : c);
-        if (bucket_max_gamma_[bucket] - ci.gamma < gap) continue;
-        for (int m = bucket_start_[bucket]; m < bucket_start_[bucket + 1]; ++m) {
-          const PruneCone& cj = prune_cones_[m];
-          const double slack = cj.gamma - ci.gamma;
-          if (slack < 0.0) break;  // the rest of the bucket is narrower still
-          if (cj.subspace != ci.subspace || cj.index == i) continue;
-          if (slack == 0.0 && cj.index > i) continue;
-          // angle(u_i, u_j) + gamma_i <= gamma_j  <=>  u_i . u_j >= cos(gamma_j - gamma_i).
-          if (ci.x * cj.x + ci.y * cj.y + ci.z * cj.z >=
-              cj.cos_gamma * ci.cos_gamma + cj.sin_gamma * ci.sin_gamma) {
-            contained = true;
-            break;
-          }
+void DirectionSolver::PruneSubspace(int g) {
+  // Cone i lies inside cone j when angle(u_i, u_j) + gamma_i <= gamma_j, i.e. u_i . u_j >=
+  // cos(gamma_j - gamma_i). Candidates for j: i's neighbours in G's point order (the sector
+  // matrix gives the points in sensor order, so these are the adjacent sectors) and G's
+  // kWidest widest cones (anti-cones of near points contain most of their neighbours). A cone
+  // not found contained is kept, which is always exact; ties (identical cones) go to the lower
+  // index so that one of them stays.
+  constexpr int kWidest = 4;
+  constexpr int kNeighbours = 2;
+  if (pruned_[g]) return;
+  pruned_[g] = true;
+  {
+    const std::vector<int>& members = members_[g];
+    std::vector<int>& shape = shape_members_[g];
+    shape.clear();
+    const int n = static_cast<int>(members.size());
+    std::array<int, kWidest> widest;
+    widest.fill(-1);
+    for (int index : members) {
+      int candidate = index;
+      for (int& slot : widest) {
+        if (slot < 0 || constraints_[candidate].gamma_rad > constraints_[slot].gamma_rad) {
+          std::swap(slot, candidate);
+          if (candidate < 0) break;
         }
       }
     }
-    contained_[i] = contained;
-  }
-  for (int g = 0; g < 4; ++g) {
-    shape_members_[g].clear();
-    for (int index : members_[g]) {
-      if (!contained_[index]) shape_members_[g].push_back(index);
+    auto contains = [&](int j, int i) {
+      if (j < 0 || j == i) return false;
+      const MotionConstraint& cj = constraints_[j];
+      const MotionConstraint& ci = constraints_[i];
+      const double slack = cj.gamma_rad - ci.gamma_rad;
+      if (slack < 0.0 || (slack == 0.0 && j > i)) return false;
+      return ci.u_o.dot(cj.u_o) >= cj.cos_gamma * ci.cos_gamma + cj.sin_gamma * ci.sin_gamma;
+    };
+    for (int m = 0; m < n; ++m) {
+      const int i = members[m];
+      bool contained = false;
+      for (int d = 1; d <= kNeighbours && !contained; ++d) {
+        contained =
+            (m >= d && contains(members[m - d], i)) || (m + d < n && contains(members[m + d], i));
+      }
+      for (int w = 0; w < kWidest && !contained; ++w) contained = contains(widest[w], i);
+      if (!contained) shape.push_back(i);
     }
   }
 }
 
-void DirectionSolver::MarkFullBlocks(int g) {
-  std::fill(block_diff_.begin(), block_diff_.end(), 0);
-  std::fill(block_row_full_.begin(), block_row_full_.end(), 0);
-  const int bcols = block_cols_;
-  const int bstride = bcols + 1;
-  const double inv_bcol_step = 1.0 / (block_ * col_step_);
-  const double brow_step = block_ * row_step_;
-  const double offset = static_cast<double>(2 * bcols);
-  const int ioffset = 2 * bcols;
-  for (int index : shape_members_[g]) {
-    const MotionConstraint& c = constraints_[index];
-    const ConeData& cone = cones_[index];
-    // Marking nothing is always exact.
-    if (!(cone.cos_psi > 1e-12) || c.gamma_rad <= block_min_m_) continue;
-    // A superset of the block rows whose reference latitude lies within gamma of the axis's.
-    const int jb0 = std::max(
-        0, static_cast<int>(std::floor((kPi / 2 - cone.psi - c.gamma_rad) / brow_step)) - 1);
-    const int jb1 =
-        std::min(block_rows_ - 1,
-                 static_cast<int>(std::floor((kPi / 2 - cone.psi + c.gamma_rad) / brow_step)) + 1);
-    const double inv_cos_psi_o = 1.0 / cone.cos_psi;
-    const double b = cone.sin_psi * inv_cos_psi_o;
-    const double t_axis = (cone.theta + kPi) * inv_bcol_step - 0.5;
-    for (int jb = jb0; jb <= jb1; ++jb) {
-      // The cone shrunk by m: a block reference inside it has all its cell centres inside the
-      // cone, with the margin.
-      if (c.gamma_rad <= block_m_[jb]) continue;
-      const double cos_shrunk = c.cos_gamma * block_cos_m_[jb] + c.sin_gamma * block_sin_m_[jb];
-      const double ratio = cos_shrunk * inv_cos_psi_o * block_inv_cos_[jb] - b * block_tan_[jb];
-      if (ratio >= 1.0) continue;
-      if (ratio <= -1.0) {
-        ++block_row_full_[jb];
-        continue;
-      }
-      const double w = (FastAcos(ratio) - kCoarseMarginRad) * inv_bcol_step;
-      if (w < 0.0) continue;
-      int k_lo = ioffset - static_cast<int>(offset - (t_axis - w));  // ceil
-      int k_hi = static_cast<int>(t_axis + w + offset) - ioffset;    // floor
-      if (k_hi < k_lo) continue;
-      if (k_hi - k_lo + 1 >= bcols) {
-        ++block_row_full_[jb];
-        continue;
-      }
-      if (k_lo < 0) {
-        k_lo += bcols;
-        k_hi += bcols;
-      } else if (k_lo >= bcols) {
-        k_lo -= bcols;
-        k_hi -= bcols;
-      }
-      int* row = &block_diff_[jb * bstride];
-      ++row[k_lo];
-      if (k_hi < bcols) {
-        --row[k_hi + 1];
-      } else {
-        --row[bcols];
-        ++row[0];
-        --row[k_hi - bcols + 1];
-      }
-    }
+namespace {
+
+// Sets the bits lo..hi (0 <= lo <= hi < 64 * words) of a row bitset.
+[[gnu::always_inline]] inline void SetBits(uint64_t* row, int lo, int hi) {
+  const int wl = lo >> 6;
+  const int wh = hi >> 6;
+  const uint64_t ml = ~uint64_t{0} << (lo & 63);
+  const uint64_t mh = ~uint64_t{0} >> (63 - (hi & 63));
+  if (wl == wh) {
+    row[wl] |= ml & mh;
+    return;
   }
-  // Per block row, prefix counts of the full blocks.
-  for (int jb = 0; jb < block_rows_; ++jb) {
-    const int* row = &block_diff_[jb * bstride];
-    int* prefix = &block_prefix_[jb * bstride];
-    int running = block_row_full_[jb];
-    prefix[0] = 0;
-    for (int k = 0; k < bcols; ++k) {
-      running += row[k];
-      prefix[k + 1] = prefix[k] + (running > 0 ? 1 : 0);
-    }
-  }
+  row[wl] |= ml;
+  for (int w = wl + 1; w < wh; ++w) row[w] = ~uint64_t{0};
+  row[wh] |= mh;
 }
+
+}  // namespace
 
 void DirectionSolver::Rasterise(int g) {
-  const bool coarse = block_ > 1;
-  if (coarse) MarkFullBlocks(g);
-  std::fill(diff_.begin(), diff_.end(), 0);
-  // row_full_ holds a difference array over rows first (rows + 1 entries), then the count of
-  // cones that cover each row entirely.
-  std::vector<int>& full = row_full_[g];
-  std::fill(full.begin(), full.end(), 0);
-  const int stride = cols_ + 1;
-  const double inv_col_step = 1.0 / col_step_;
-  auto row_of = [&](double psi) { return (kPi / 2 - psi) / row_step_ - 0.5; };
-  auto add_full_rows = [&](int j0, int j1) {  // rows j0..j1 inclusive
+  uint64_t* const bits = bits_[g].data();
+  std::fill(bits_[g].begin(), bits_[g].end(), uint64_t{0});
+  const int words = words_;
+  const int cols = cols_;
+  const bool skip = options_.coarse_raster;
+  // Widest cones first: they cover most of the union, so the rows of the narrower cones that
+  // follow are often covered already and skipped (counting sort on gamma, descending).
+  const std::vector<int>& members = members_[g];
+  constexpr int kBins = 64;
+  std::array<int, kBins + 1> bin_start{};
+  auto bin_of = [](double gamma) {
+    return std::clamp(kBins - 1 - static_cast<int>(gamma * (kBins / kPi)), 0, kBins - 1);
+  };
+  for (int index : members) ++bin_start[bin_of(constraints_[index].gamma_rad) + 1];
+  for (int b = 0; b < kBins; ++b) bin_start[b + 1] += bin_start[b];
+  order_.resize(members.size());
+  for (int index : members) order_[bin_start[bin_of(constraints_[index].gamma_rad)]++] = index;
+
+  // Rows 0..north_full - 1 and rows_ - south_full..rows_ - 1 are covered whole already: the
+  // rows a cone covers whole are caps around a pole it contains, so these two counters make
+  // marking them cost only the rows not yet full.
+  int north_full = 0;
+  int south_full = 0;
+  auto fill_rows = [&](int j0, int j1) {
+    for (int j = j0; j <= j1; ++j) {
+      for (int w = 0; w < words; ++w) bits[j * words + w] = valid_[w];
+    }
+  };
+  auto set_full_rows = [&](int j0, int j1) {  // rows j0..j1 inclusive
     j0 = std::max(j0, 0);
     j1 = std::min(j1, rows_ - 1);
     if (j0 > j1) return;
-    ++full[j0];
-    --full[j1 + 1];
+    if (j0 <= north_full) {
+      fill_rows(north_full, j1);
+      north_full = std::max(north_full, j1 + 1);
+    } else if (j1 >= rows_ - 1 - south_full) {
+      fill_rows(j0, rows_ - 1 - south_full);
+      south_full = std::max(south_full, rows_ - j0);
+    } else {
+      fill_rows(j0, j1);
+    }
   };
+  const double inv_col_step = 1.0 / col_step_;
+  const double inv_row_step = 1.0 / row_step_;
+  auto row_of = [&](double psi) { return (kPi / 2 - psi) * inv_row_step - 0.5; };
+  // floor and ceil of row coordinates, which lie in (-2 rows_, 2 rows_) (psi within about
+  // [-3 pi / 2, 3 pi / 2]), by truncation of a positive number.
+  const double row_offset = static_cast<double>(4 * rows_);
+  const int irow_offset = 4 * rows_;
+  auto floor_row = [&](double x) { return static_cast<int>(x + row_offset) - irow_offset; };
+  auto ceil_row = [&](double x) { return irow_offset - static_cast<int>(row_offset - x); };
   // Integer floor of x > -cols_ by truncation of a positive number (no libm call, no branch).
   const double offset = static_cast<double>(2 * cols_);
   const int ioffset = 2 * cols_;
-  const int cols = cols_;  // a local: the stores into diff_ could otherwise alias cols_
-  const int bcols = block_cols_;
-  const double inv_bcol_step = coarse ? 1.0 / (block_ * col_step_) : 0.0;
-  const double doffset = static_cast<double>(2 * bcols);
-  const int boffset = 2 * bcols;
-  int* const diff = diff_.data();
-  for (int index : shape_members_[g]) {
+  uint64_t* const mask = mask_.data();
+  for (int index : order_) {
     const MotionConstraint& c = constraints_[index];
     const ConeData& cone = cones_[index];
     const double psi_o = cone.psi;
     // A row is touched when |psi - psi_o| <= gamma and covered whole when the row's farthest
     // direction from u_o, at angle pi - |psi + psi_o|, is inside: |psi + psi_o| >= pi - gamma.
     const double open = kPi - c.gamma_rad;
-    const int j_top = static_cast<int>(std::ceil(row_of(std::min(kPi / 2, psi_o + c.gamma_rad))));
-    const int j_bottom =
-        static_cast<int>(std::floor(row_of(std::max(-kPi / 2, psi_o - c.gamma_rad))));
-    // Rows with psi >= open - psi_o (north) or psi <= -open - psi_o (south) are full.
-    const int j_full_north = static_cast<int>(std::floor(row_of(open - psi_o)));
-    const int j_full_south = static_cast<int>(std::ceil(row_of(-open - psi_o)));
-    add_full_rows(j_top, std::min(j_full_north, j_bottom));
-    add_full_rows(std::max(j_full_south, j_top), j_bottom);
-    const int j_lo = std::max({0, j_top, j_full_north + 1});
-    const int j_hi = std::min({rows_ - 1, j_bottom, j_full_south - 1});
+    const int j_top = ceil_row(row_of(std::min(kPi / 2, psi_o + c.gamma_rad)));
+    const int j_bottom = floor_row(row_of(std::max(-kPi / 2, psi_o - c.gamma_rad)));
+    // Rows with psi >= open - psi_o (north) or psi <= -open - psi_o (south) are full; there are
+    // none unless the cone holds a pole (|psi_o| + gamma >= pi / 2; most cones do not).
+    int j_full_north = -1;
+    int j_full_south = rows_;
+    if (std::abs(psi_o) + c.gamma_rad >= kPi / 2 - 1e-9) {
+      j_full_north = floor_row(row_of(open - psi_o));
+      j_full_south = ceil_row(row_of(-open - psi_o));
+      set_full_rows(j_top, std::min(j_full_north, j_bottom));
+      set_full_rows(std::max(j_full_south, j_top), j_bottom);
+    }
+    const int j_lo = std::max({0, j_top, j_full_north + 1, north_full});
+    const int j_hi = std::min({rows_ - 1, j_bottom, j_full_south - 1, rows_ - 1 - south_full});
     if (j_lo > j_hi) continue;
     if (!(cone.cos_psi > 1e-12)) {
       // Axis at a pole: every row is a circle at angle |psi - psi_o| from it, all in or all out.
       for (int j = j_lo; j <= j_hi; ++j) {
-        if (row_sin_[j] * cone.sin_psi >= c.cos_gamma) {
-          ++full[j];
-          --full[j + 1];
-        }
+        if (row_sin_[j] * cone.sin_psi >= c.cos_gamma) set_full_rows(j, j);
       }
       continue;
     }
@@ -336,107 +232,90 @@ void DirectionSolver::Rasterise(int g) {
     const double b = cone.sin_psi * inv_cos_psi_o;
     // Column coordinate of the axis: column k is centred at (k + 0.5) col_step - pi.
     const double t_axis = (cone.theta + kPi) * inv_col_step - 0.5;
-    // Whether every cell this cone can mark in block row jb lies in a full block: the cone
-    // grown by m holds the reference of every block in which the fine raster could mark a cell.
-    const double t_block_axis = (cone.theta + kPi) * inv_bcol_step - 0.5;
-    auto block_row_covered = [&](int jb) {
-      const int* prefix = &block_prefix_[jb * (bcols + 1)];
-      const int all = prefix[bcols];
-      if (all == 0) return false;
-      if (c.gamma_rad + block_m_[jb] >= kPi) return all == bcols;
-      const double cos_grown = c.cos_gamma * block_cos_m_[jb] - c.sin_gamma * block_sin_m_[jb];
-      const double ratio = cos_grown * inv_cos_psi_o * block_inv_cos_[jb] - b * block_tan_[jb];
-      if (ratio >= 1.0) return true;  // no cell of the block row is reached
-      if (ratio <= -1.0) return all == bcols;
-      const double w = (FastAcos(ratio) + kCoarseMarginRad) * inv_bcol_step;
-      int k_lo = boffset - static_cast<int>(doffset - (t_block_axis - w));
-      const int k_hi = static_cast<int>(t_block_axis + w + doffset) - boffset;
-      const int length = k_hi - k_lo + 1;
-      if (length <= 0) return true;
-      if (length >= bcols) return all == bcols;
-      if (k_lo < 0) {
-        k_lo += bcols;
-      } else if (k_lo >= bcols) {
-        k_lo -= bcols;
-      }
-      const int end = k_lo + length;
-      const int count =
-          end <= bcols ? prefix[end] - prefix[k_lo] : all - prefix[k_lo] + prefix[end - bcols];
-      return count == length;
-    };
-    const int jb_lo = coarse ? j_lo / block_ : 0;
-    const int jb_hi = coarse ? j_hi / block_ : 0;
-    for (int jb = jb_lo; jb <= jb_hi; ++jb) {
-      const int j_first = coarse ? std::max(j_lo, jb * block_) : j_lo;
-      const int j_last = coarse ? std::min(j_hi, (jb + 1) * block_ - 1) : j_hi;
-      if (coarse && block_row_covered(jb)) continue;
-      for (int j = j_first; j <= j_last; ++j) {
-        const double ratio = a * row_inv_cos_[j] - b * row_tan_[j];
-        if (ratio >= 1.0) continue;
-        // FastAcos for ratio < 1, scaled to columns (pi - r for negative ratios; -1 gives pi).
-        const double x = std::max(ratio, -1.0);
-        const double ax = std::abs(x);
-        const double r = std::sqrt(1.0 - ax) *
-                         (1.5707288 + ax * (-0.2121144 + ax * (0.0742610 + ax * -0.0187293)));
-        const double w = (x >= 0.0 ? r : kPi - r) * inv_col_step;
-        // k_lo = ceil(t_axis - w), k_hi = floor(t_axis + w); both arguments exceed -cols_.
-        int k_lo = ioffset - static_cast<int>(offset - (t_axis - w));
-        int k_hi = static_cast<int>(t_axis + w + offset) - ioffset;
-        if (k_hi < k_lo) continue;
-        if (k_hi - k_lo + 1 >= cols) {
-          ++full[j];
-          --full[j + 1];
-          continue;
-        }
-        if (k_lo < 0) {
-          k_lo += cols;
-          k_hi += cols;
-        } else if (k_lo >= cols) {
-          k_lo -= cols;
-          k_hi -= cols;
-        }
-        int* row = diff + j * stride;
-        ++row[k_lo];
-        if (k_hi < cols) {
-          --row[k_hi + 1];
+    // The columns every row of this cone can reach: |dtheta| <= asin(sin gamma / cos psi_o)
+    // when the cone holds no pole, widened by more than FastAcos's error; a row whose part of
+    // that column range is covered already gains nothing from this cone and is skipped (exact:
+    // the covered cells are the same as without the skip).
+    bool use_mask = skip;
+    if (use_mask) {
+      const double s = c.sin_gamma * inv_cos_psi_o;
+      if (c.gamma_rad < kPi / 2 && s < 1.0) {
+        // asin(s) = pi / 2 - acos(s), with FastAcos's error added to the margin.
+        const double half =
+            (kPi / 2 - FastAcos(s) + kFastAcosErrorRad + kCoarseMarginRad) * inv_col_step;
+        int k_lo = ioffset - static_cast<int>(offset - (t_axis - half));
+        int k_hi = static_cast<int>(t_axis + half + offset) - ioffset;
+        std::fill(mask, mask + words, uint64_t{0});
+        if (k_hi < k_lo) {
+          // A cone narrower than a column that holds no column centre covers no cell: the empty
+          // mask makes every row "covered already" (found by the orm_step fuzz target).
+        } else if (k_hi - k_lo + 1 >= cols) {
+          for (int w = 0; w < words; ++w) mask[w] = valid_[w];
         } else {
-          --row[cols];
-          ++row[0];
-          --row[k_hi - cols + 1];
+          if (k_lo < 0) {
+            k_lo += cols;
+            k_hi += cols;
+          } else if (k_lo >= cols) {
+            k_lo -= cols;
+            k_hi -= cols;
+          }
+          if (k_hi < cols) {
+            SetBits(mask, k_lo, k_hi);
+          } else {
+            SetBits(mask, k_lo, cols - 1);
+            SetBits(mask, 0, k_hi - cols);
+          }
         }
+      } else {
+        for (int w = 0; w < words; ++w) mask[w] = valid_[w];
       }
     }
-  }
-  if (coarse) {
-    // Cells of full blocks count once more (only cover > 0 is read): one interval per run of
-    // full blocks and fine row.
-    for (int jb = 0; jb < block_rows_; ++jb) {
-      const int* prefix = &block_prefix_[jb * (bcols + 1)];
-      if (prefix[bcols] == 0) continue;
-      for (int kb = 0; kb < bcols;) {
-        if (prefix[kb + 1] == prefix[kb]) {
-          ++kb;
-          continue;
+    // Grids of up to kRegisterWords words per row (192 columns: 2 deg and coarser) test a row
+    // with the mask in registers; the rows are padded so that reading them whole is safe.
+    const bool in_registers = words <= kRegisterWords;
+    const uint64_t m0 = mask[0];
+    const uint64_t m1 = words > 1 ? mask[1] : 0;
+    const uint64_t m2 = words > 2 ? mask[2] : 0;
+    for (int j = j_lo; j <= j_hi; ++j) {
+      uint64_t* row = bits + j * words;
+      if (use_mask) {
+        uint64_t missing = 0;
+        if (in_registers) {
+          missing = (m0 & ~row[0]) | (m1 & ~row[1]) | (m2 & ~row[2]);
+        } else {
+          for (int w = 0; w < words; ++w) missing |= mask[w] & ~row[w];
         }
-        const int start = kb;
-        while (kb < bcols && prefix[kb + 1] > prefix[kb]) ++kb;
-        for (int j = jb * block_; j < (jb + 1) * block_; ++j) {
-          ++diff[j * stride + start * block_];
-          --diff[j * stride + kb * block_];
-        }
+        if (missing == 0) continue;
       }
-    }
-  }
-  std::vector<int>& cover = cover_[g];
-  int full_running = 0;
-  for (int j = 0; j < rows_; ++j) {
-    full_running += full[j];
-    int running = full_running;
-    const int* row = &diff_[j * stride];
-    int* out = &cover[j * cols_];
-    for (int k = 0; k < cols_; ++k) {
-      running += row[k];
-      out[k] = running;
+      const double ratio = a * row_inv_cos_[j] - b * row_tan_[j];
+      if (ratio >= 1.0) continue;
+      // FastAcos for ratio < 1, scaled to columns (pi - r for negative ratios; -1 gives pi).
+      const double x = std::max(ratio, -1.0);
+      const double ax = std::abs(x);
+      const double r = std::sqrt(1.0 - ax) *
+                       (1.5707288 + ax * (-0.2121144 + ax * (0.0742610 + ax * -0.0187293)));
+      const double w = (x >= 0.0 ? r : kPi - r) * inv_col_step;
+      // k_lo = ceil(t_axis - w), k_hi = floor(t_axis + w); both arguments exceed -cols_.
+      int k_lo = ioffset - static_cast<int>(offset - (t_axis - w));
+      int k_hi = static_cast<int>(t_axis + w + offset) - ioffset;
+      if (k_hi < k_lo) continue;
+      if (k_hi - k_lo + 1 >= cols) {
+        for (int v = 0; v < words; ++v) row[v] = valid_[v];
+        continue;
+      }
+      if (k_lo < 0) {
+        k_lo += cols;
+        k_hi += cols;
+      } else if (k_lo >= cols) {
+        k_lo -= cols;
+        k_hi -= cols;
+      }
+      if (k_hi < cols) {
+        SetBits(row, k_lo, k_hi);
+      } else {
+        SetBits(row, k_lo, cols - 1);
+        SetBits(row, 0, k_hi - cols);
+      }
     }
   }
   rasterised_[g] = true;
@@ -452,14 +331,20 @@ void DirectionSolver::BuildHull(int g, const Eigen::Vector3d& u_t) {
   // rays of cone(nD_i) are the vertices of the convex hull of the charted points.
   const Eigen::Vector3d b1 = PerpendicularToward(u_t, Eigen::Vector3d::UnitZ());
   const Eigen::Vector3d b2 = u_t.cross(b1);
+  chart_.resize(members_[g].size());
+  hull_index_.resize(members_[g].size());
+  int count = 0;
   for (int index : members_[g]) {
     const Eigen::Vector3d& n = constraints_[index].n_D;
     const double depth = -n.dot(u_t);
     if (!(depth > 0.0)) continue;  // degenerate nD = 0: D+ is empty
-    chart_.emplace_back(n.dot(b1) / depth, n.dot(b2) / depth);
-    hull_index_.push_back(index);
+    const double inv_depth = 1.0 / depth;
+    chart_[count] = Eigen::Vector2d(n.dot(b1) * inv_depth, n.dot(b2) * inv_depth);
+    hull_index_[count] = index;
+    ++count;
   }
-  const int count = static_cast<int>(chart_.size());
+  chart_.resize(count);
+  hull_index_.resize(count);
   if (count <= 2) {
     for (int index : hull_index_) hull.push_back(constraints_[index].n_D);
     return;
@@ -493,14 +378,28 @@ void DirectionSolver::BuildHull(int g, const Eigen::Vector3d& u_t) {
     }
   }
   while (corners > 1 && chart_[polygon[corners - 1]] == chart_[polygon[0]]) --corners;
-  chart_order_.clear();
+  // Each edge P -> Q as a line: X is strictly left of it when ex X.y - ey X.x > c (the cross
+  // product (Q - P) x (X - P) > 0, rearranged; a point on an edge is no hull vertex either).
+  std::array<double, 8> edge_x, edge_y, edge_c;
+  for (int e = 0; e < corners; ++e) {
+    const Eigen::Vector2d& p = chart_[polygon[e]];
+    const Eigen::Vector2d& q = chart_[polygon[(e + 1) % corners]];
+    edge_x[e] = q.x() - p.x();
+    edge_y[e] = q.y() - p.y();
+    edge_c[e] = edge_x[e] * p.y() - edge_y[e] * p.x();
+  }
+  chart_order_.resize(count);
+  int outside = 0;
   for (int i = 0; i < count; ++i) {
+    const double x = chart_[i].x();
+    const double y = chart_[i].y();
     bool inside = corners >= 3;
     for (int e = 0; e < corners && inside; ++e) {
-      inside = Cross2(chart_[polygon[e]], chart_[polygon[(e + 1) % corners]], chart_[i]) > 0.0;
+      inside = edge_x[e] * y - edge_y[e] * x > edge_c[e];
     }
-    if (!inside) chart_order_.push_back(i);
+    if (!inside) chart_order_[outside++] = i;
   }
+  chart_order_.resize(outside);
   std::sort(chart_order_.begin(), chart_order_.end(), [&](int a, int b) {
     return chart_[a].x() < chart_[b].x() ||
            (chart_[a].x() == chart_[b].x() && chart_[a].y() < chart_[b].y());
@@ -554,14 +453,6 @@ bool DirectionSolver::ProjectIntoFree1(int g, Eigen::Vector3d* v) const {
   return try_plane(planes_.n_A) || try_plane(planes_.n_B);
 }
 
-bool DirectionSolver::CoveredAny(int row, int col) const {
-  const int cell = row * cols_ + col;
-  for (int g = 0; g < 4; ++g) {
-    if (rasterised_[g] && cover_[g][cell] > 0) return true;
-  }
-  return false;
-}
-
 bool DirectionSolver::IsBoundaryCell(int g, int row, int col) const {
   if (!Covered(g, row, col)) return false;
   const int half = cols_ / 2;
@@ -573,22 +464,31 @@ bool DirectionSolver::IsBoundaryCell(int g, int row, int col) const {
 }
 
 bool DirectionSolver::FindFreeDirection() const {
+  // Word by word: the cells no subspace's cones cover, then each of those against the S1 sets.
   for (int j = 0; j < rows_; ++j) {
-    for (int k = 0; k < cols_; ++k) {
-      if (CoveredAny(j, k)) continue;
-      const Eigen::Vector3d& v = CellDirection(j, k);
-      const bool left = planes_.IsLeft(v);
-      bool in_s1 = false;
-      for (int g = 0; g < 4 && !in_s1; ++g) {
-        if (IsLeftSubspace(static_cast<Subspace>(g)) != left) continue;
-        for (const Eigen::Vector3d& n : hull_normals_[g]) {
-          if (v.dot(n) > 0.0) {
-            in_s1 = true;
-            break;
+    for (int w = 0; w < words_; ++w) {
+      const int at = j * words_ + w;
+      uint64_t open = valid_[w];
+      for (int g = 0; g < 4; ++g) {
+        if (rasterised_[g]) open &= ~bits_[g][at];
+      }
+      while (open != 0) {
+        const int k = w * 64 + std::countr_zero(open);
+        open &= open - 1;
+        const Eigen::Vector3d& v = CellDirection(j, k);
+        const bool left = planes_.IsLeft(v);
+        bool in_s1 = false;
+        for (int g = 0; g < 4 && !in_s1; ++g) {
+          if (IsLeftSubspace(static_cast<Subspace>(g)) != left) continue;
+          for (const Eigen::Vector3d& n : hull_normals_[g]) {
+            if (v.dot(n) > 0.0) {
+              in_s1 = true;
+              break;
+            }
           }
         }
+        if (!in_s1) return true;
       }
-      if (!in_s1) return true;
     }
   }
   return false;
@@ -600,7 +500,7 @@ bool DirectionSolver::RefineCell(int g, const Eigen::Vector3d& v_c, const Eigen:
   // farther cannot contain the cell (the cell has an uncovered neighbour closer than near_rad_),
   // so it contains no point of the window either: checking the near cones is exact there.
   near_cones_.clear();
-  for (int index : shape_members_[g]) {
+  for (int index : members_[g]) {
     const double c = v_c.dot(constraints_[index].u_o);
     if (c >= cones_[index].cos_near_lo && c <= cones_[index].cos_near_hi) {
       near_cones_.push_back(index);
@@ -716,12 +616,18 @@ bool DirectionSolver::ArcOptimum(int g, int circle, const Eigen::Vector3d& r, Ca
       arc_covered_.push_back({-kPi, end - 2.0 * kPi, owner});
     }
   };
-  for (int j : shape_members_[g]) {
+  for (int j : members_[g]) {
     if (j == circle) continue;
     const MotionConstraint& cj = constraints_[j];
+    // Cone j misses the circle when angle(u, u_j) > gamma + gamma_j: one dot product (the
+    // 1e-9 leaves the borderline to the exact test below, which agrees there).
+    if (ci.gamma_rad + cj.gamma_rad < kPi &&
+        u.dot(cj.u_o) < cg * cj.cos_gamma - sg * cj.sin_gamma - 1e-9) {
+      continue;
+    }
     const double a = e1.dot(cj.u_o);
     const double b = e2.dot(cj.u_o);
-    const double rho = std::hypot(a, b) * sg;
+    const double rho = std::sqrt(a * a + b * b) * sg;
     const double base = cg * u.dot(cj.u_o);
     // Strictly inside cone j where base + rho cos(phi - phi_j) > cos(gamma_j).
     if (!(rho > 1e-15)) {
@@ -742,7 +648,7 @@ bool DirectionSolver::ArcOptimum(int g, int circle, const Eigen::Vector3d& r, Ca
   auto plane_roots = [&](const Eigen::Vector3d& n, double lo, double hi) {
     const double a = e1.dot(n) * sg;
     const double b = e2.dot(n) * sg;
-    const double rho = std::hypot(a, b);
+    const double rho = std::sqrt(a * a + b * b);
     if (!(rho > 1e-15)) return;
     const double t = -cg * u.dot(n) / rho;
     if (t <= -1.0 || t >= 1.0) return;
@@ -910,6 +816,7 @@ double DirectionSolver::Depth(int g, const Eigen::Vector3d& v, std::span<const i
 }
 
 Eigen::Vector3d DirectionSolver::LeastDepth(int g, const Eigen::Vector3d& r) {
+  PruneSubspace(g);
   const std::vector<int>& members = shape_members_[g];
   const int n = static_cast<int>(members.size());
   double best_abs = std::numeric_limits<double>::infinity();
@@ -1074,18 +981,44 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
   const double near = near_rad_;
   const double cos_near = std::cos(near);
   const double sin_near = std::sin(near);
+  // Points beyond the security zone (d > R + Ds, most of them) take an inlined copy of
+  // ComputeConstraint's far branch with a polynomial atan (within 2e-11 rad of libm's); the
+  // others, and anything unusual, go through ComputeConstraint itself.
+  const double k = radius_m + security_distance_m;
+  const double far_d2 = k > 0.0 ? k * k : std::numeric_limits<double>::infinity();
   int n = 0;
   for (const Eigen::Vector3d& p : points_R) {
     MotionConstraint& c = constraints_[n];
-    if (!ComputeConstraint(p, u_t, planes_, radius_m, security_distance_m, &c)) {
+    const double d2 = p.squaredNorm();
+    bool done = false;
+    if (d2 > far_d2 && d2 < std::numeric_limits<double>::infinity()) {
+      const double d = std::sqrt(d2);
+      const double gamma = fast_math::AtanUnit(k / d);  // k / d < 1
+      if (gamma > 1e-12) {
+        c.u_o = p / d;
+        c.distance_m = d;
+        c.gamma_rad = gamma;
+        const double inv = 1.0 / std::sqrt(d * d + k * k);
+        c.cos_gamma = d * inv;
+        c.sin_gamma = k * inv;
+        const Eigen::Vector3d n_D = u_t.dot(c.u_o) * c.u_o - u_t;
+        const double n_norm = n_D.norm();
+        c.n_D = n_norm > 1e-12 ? Eigen::Vector3d(n_D / n_norm) : Eigen::Vector3d::Zero();
+        c.subspace = planes_.Classify(c.u_o);
+        c.left = IsLeftSubspace(c.subspace);
+        done = true;
+      }
+    }
+    if (!done && !ComputeConstraint(p, u_t, planes_, radius_m, security_distance_m, &c)) {
       ++out->skipped_points;
       continue;
     }
     ConeData& cone = cones_[n];
-    cone.theta = std::atan2(c.u_o.y(), c.u_o.x());
-    cone.psi = std::asin(std::clamp(c.u_o.z(), -1.0, 1.0));
+    cone.theta = fast_math::Atan2(c.u_o.y(), c.u_o.x());
     cone.sin_psi = c.u_o.z();
     cone.cos_psi = std::sqrt(std::max(0.0, 1.0 - c.u_o.z() * c.u_o.z()));
+    cone.psi =
+        fast_math::Atan2(c.u_o.z(), std::sqrt(c.u_o.x() * c.u_o.x() + c.u_o.y() * c.u_o.y()));
     // cos(gamma +- near) by the sum formulas: no trigonometry per point.
     cone.cos_near_lo =
         c.gamma_rad + near >= kPi ? -2.0 : c.cos_gamma * cos_near - c.sin_gamma * sin_near;
@@ -1118,9 +1051,9 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
     out->direction_R = u_t;
     return;
   }
-  PruneContainedCones();
   for (int g = 0; g < 4; ++g) {
     rasterised_[g] = false;
+    pruned_[g] = false;
     hull_normals_[g].clear();
     if (members_[g].empty()) continue;
     Rasterise(g);

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <numbers>
 #include <span>
 #include <utility>
@@ -36,16 +37,17 @@ struct DirectionSolution {
 // point, the four subspace sets, u_dom per subspace, and the five cases.
 //
 // How it computes (spec section 4b): the S2 cones of each subspace are rasterised on a
-// latitude-longitude grid of directions, one azimuth interval per cone and elevation row, with
-// difference arrays. The union of the S1 sets of a subspace G is Side(G) n (union of the D+
-// half-spaces), whose complement outside Side(G) is the convex cone K_G = {v : v.nD_i <= 0};
-// only the extreme nD_i (a convex hull in a gnomonic chart centred on -u_t) are kept, exactly.
-// The boundary cells nearest the reference direction are found by a pruned outward walk, and
-// each is refined analytically (the nearest cone-circle points, circle-circle and circle-plane
-// intersections among the constraints that pass through the cell's neighbourhood); from the
-// winner the boundary is followed circle by circle with each circle's exact optimum
-// (ArcOptimum), so u_dom is not quantised to the grid, also where the objective is flat. Whether SD
-// is empty is decided on the grid's cell centres.
+// latitude-longitude grid of directions into one bitset row per elevation row, one azimuth
+// interval per cone and row, widest cones first; a cone's row is skipped when the columns the
+// cone can reach there are all covered already (exact: it could add nothing). The union of the S1
+// sets of a subspace G is Side(G) n (union of the D+ half-spaces), whose complement outside Side(G)
+// is the convex cone K_G = {v : v.nD_i <= 0}; only the extreme nD_i (a convex hull in a gnomonic
+// chart centred on -u_t) are kept, exactly. The boundary cells nearest the reference direction are
+// found by a pruned outward walk, and each is refined analytically (the nearest cone-circle points,
+// circle-circle and circle-plane intersections among the constraints that pass through the cell's
+// neighbourhood); from the winner the boundary is followed circle by circle with each circle's
+// exact optimum (ArcOptimum), so u_dom is not quantised to the grid, also where the objective is
+// flat. Whether SD is empty is decided on the grid's cell centres.
 //
 // No boundary (the tube ambiguity of spec section 4): when G's cones cover every direction
 // outside G's S1 sets, the cones are shrunk by the smallest common angle that opens a boundary,
@@ -66,8 +68,8 @@ class DirectionSolver {
     // Compute u_dom for every subspace that holds points (for the debug record), not only for
     // the subspaces the case uses.
     bool all_subspaces = true;
-    // The coarse pass of the raster (blocks of cells that are surely covered): exact, only
-    // faster; off gives the plain per-row raster (tests compare the two).
+    // The raster's skip of rows a cone cannot add to (its reachable columns there are covered
+    // already): exact, only faster; off gives the plain per-row raster (tests compare the two).
     bool coarse_raster = true;
   };
 
@@ -80,10 +82,14 @@ class DirectionSolver {
              double radius_m, double security_distance_m, DirectionSolution* out);
 
   const Options& options() const { return options_; }
-  // Cones left after dropping the contained ones (the raster's work), last Solve().
+  // Cones of the last Solve() that shape the subspace unions: every cone, less the contained
+  // ones where they were dropped (only the no-boundary rule, whose depth scan costs per cone,
+  // drops them; the raster skips their rows anyway).
   int shape_cone_count() const {
     int count = 0;
-    for (const auto& members : shape_members_) count += static_cast<int>(members.size());
+    for (int g = 0; g < 4; ++g) {
+      count += static_cast<int>(pruned_[g] ? shape_members_[g].size() : members_[g].size());
+    }
     return count;
   }
   // The constraints of the last Solve(), in the order of the points that gave one.
@@ -96,10 +102,6 @@ class DirectionSolver {
     double theta, psi, sin_psi, cos_psi;  // spherical coordinates of u_o
     double cos_near_lo, cos_near_hi;      // cos(gamma + near), cos(gamma - near)
   };
-  struct PruneCone {  // what the containment test reads, packed
-    double x, y, z, gamma, cos_gamma, sin_gamma;
-    int subspace, index;
-  };
   struct Candidate {
     Eigen::Vector3d v;
     double score;     // dot with the reference direction
@@ -111,16 +113,14 @@ class DirectionSolver {
     int owner;          // the constraint (or -1: a plane) that bounds it
   };
 
-  // Drops from shape_members_ every cone contained in another cone of its subspace (found among
-  // cones with nearby axes): such a cone changes neither the union, its boundary, nor the
-  // maximum depth, so dropping it is exact. Its S1 set is kept.
-  void PruneContainedCones();
+  // Fills shape_members_[G] with G's cones less those found contained in another cone of G
+  // (among neighbours in point order and G's widest cones): such a cone changes neither the
+  // union, its boundary, nor the maximum depth, so dropping it is exact. Its S1 set is kept.
+  // Once per Solve() and subspace.
+  void PruneSubspace(int subspace);
+  // Marks the cells of G's cone union in bits_[G]. Cones go widest first, and a row is skipped
+  // when the columns the cone can reach there are covered already (Options::coarse_raster).
   void Rasterise(int subspace);
-  // Coarse pass of Rasterise(): marks the blocks of kBlock x kBlock cells whose every cell
-  // centre lies inside one cone of G (with a margin above FastAcos's error), so the fine raster
-  // can skip a cone's rows where all its cells lie in such blocks. Exact: the covered cells are
-  // the same as without it.
-  void MarkFullBlocks(int subspace);
   void BuildHull(int subspace, const Eigen::Vector3d& u_t);
   bool InSideOf(int subspace, const Eigen::Vector3d& v) const;
   // v outside every S1 of subspace G (closure with tolerance `tol`).
@@ -128,9 +128,8 @@ class DirectionSolver {
   // Moves v onto a boundary plane of G's S1-free region when that lands inside it.
   bool ProjectIntoFree1(int subspace, Eigen::Vector3d* v) const;
   bool Covered(int subspace, int row, int col) const {
-    return cover_[subspace][row * cols_ + col] > 0;
+    return (bits_[subspace][row * words_ + (col >> 6)] >> (col & 63)) & 1;
   }
-  bool CoveredAny(int row, int col) const;
   bool IsBoundaryCell(int subspace, int row, int col) const;
   bool FindFreeDirection() const;
   // u_dom of one subspace by the normal rule; false when G has no boundary.
@@ -152,18 +151,13 @@ class DirectionSolver {
   double near_rad_ = 0.0;
   double window_rad_ = 0.0;
   std::vector<double> row_sin_, row_cos_, row_inv_cos_, row_tan_;
-  // Blocks of block_ x block_ cells (block_ divides rows_; 1 disables the coarse pass): per
-  // block row, the reference latitude's sin, 1 / cos and tan, and cos / sin of rho + margin,
-  // rho the largest angle between a cell centre and its block's reference direction.
-  int block_ = 1;
-  int block_rows_ = 0;
-  int block_cols_ = 0;
-  std::vector<double> block_sin_, block_inv_cos_, block_tan_, block_cos_m_, block_sin_m_;
-  std::vector<double> block_m_;
-  double block_min_m_ = 0.0;
-  std::vector<int> block_diff_;    // block_rows_ x (block_cols_ + 1) difference arrays
-  std::vector<int> block_prefix_;  // per block row, prefix counts of full blocks
-  std::vector<int> block_row_full_;
+  // Coverage: per subspace one bitset of words_ 64-bit words per grid row; valid_ has the bits
+  // of real columns set.
+  int words_ = 0;
+  std::vector<uint64_t> valid_;
+  std::array<std::vector<uint64_t>, 4> bits_;
+  std::vector<uint64_t> mask_;  // scratch: the columns one cone can reach
+  std::vector<int> order_;      // scratch: G's cones, widest first
   std::vector<Eigen::Vector3d> cell_dir_;
 
   SubspacePlanes planes_;
@@ -171,15 +165,9 @@ class DirectionSolver {
   std::vector<ConeData> cones_;
   int constraint_count_ = 0;
   std::array<std::vector<int>, 4> members_;        // every constraint, per subspace
-  std::array<std::vector<int>, 4> shape_members_;  // the cones that shape the union
-  std::vector<int> bucket_start_, bucket_of_;
-  std::vector<char> contained_;
-  std::vector<PruneCone> prune_cones_;
-  std::vector<double> bucket_max_gamma_;
-  std::array<std::vector<int>, 4> cover_;     // per cell, after prefix sums
-  std::array<std::vector<int>, 4> row_full_;  // per row
-  std::vector<int> diff_;                     // rows x (cols + 1) difference arrays
+  std::array<std::vector<int>, 4> shape_members_;  // G's cones less contained ones (PruneSubspace)
   std::array<bool, 4> rasterised_ = {false, false, false, false};
+  std::array<bool, 4> pruned_ = {false, false, false, false};
   std::array<std::vector<Eigen::Vector3d>, 4> hull_normals_;
   // Scratch.
   std::vector<Eigen::Vector2d> chart_;

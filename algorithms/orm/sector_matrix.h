@@ -15,8 +15,12 @@ namespace oabench::orm {
 // finite point (robot frame) that falls in it and that point's range.
 //
 // Binning rounds to the nearest centre: a direction belongs to the sector whose centre is within
-// half a step in azimuth and in elevation. A point exactly on a pole (x = y = 0) has no azimuth;
-// it goes to row SectorOf() gives for theta = 0.
+// half a step in azimuth and in elevation. The rule at a border is the sign of one expression per
+// border, evaluated exactly as written in SectorOf(): with C the elevation of the border below
+// column j and B the azimuth of the border after row i, a direction with z cos C - h sin C <= 0
+// (h = |(x, y)|) lies below C, and one with y cos B - x sin B <= 0 lies at or before B: a
+// direction exactly on a border goes to the next column (row), as rounding half up does. A point
+// exactly on a pole (x = y = 0) has no azimuth; it goes to row SectorOf() gives for theta = 0.
 class SectorMatrix {
  public:
   static constexpr double kDefaultSectorSizeRad = 3.0 * std::numbers::pi / 180.0;
@@ -51,8 +55,8 @@ class SectorMatrix {
 
   // The occupied sectors' points in row-major order (at most rows*columns): what the direction
   // stage works on. occupied_sectors()[k] is the Index(i, j) of points()[k].
-  std::span<const Eigen::Vector3d> points() const { return points_; }
-  std::span<const int> occupied_sectors() const { return occupied_; }
+  std::span<const Eigen::Vector3d> points() const { return {points_.data(), occupied_count_}; }
+  std::span<const int> occupied_sectors() const { return {occupied_.data(), occupied_count_}; }
   // Position of sector (i, j)'s point in points(), or -1 when the sector is empty; slots() is
   // the whole table indexed by Index(i, j).
   int slot(int i, int j) const { return slot_[Index(i, j)]; }
@@ -79,26 +83,47 @@ class SectorMatrix {
 
  private:
   int BinIndex(const Eigen::Vector3d& direction_R) const;  // Index() of SectorOf()
+  void BuildBins();
 
   double sector_size_rad_;
   int rows_;
   int columns_;
   double row_step_rad_;
   double column_step_rad_;
-  double inv_row_step_;
-  double inv_column_step_;
   // cos/sin of the boundary elevations between columns and of the boundary azimuths between
-  // rows: exact sign tests that correct a fast first guess of the sector (see SectorOf()).
+  // rows: exact sign tests that correct a first guess of the sector (see BinIndex()).
   std::vector<double> column_boundary_cos_;
   std::vector<double> column_boundary_sin_;
   std::vector<double> row_boundary_cos_;
   std::vector<double> row_boundary_sin_;
+  // One entry per bin of a pseudo-angle: the column from the pseudo-elevation z / (|z| + h) in
+  // [-1, 1], the unwrapped row from the pseudo-azimuth in [-2, 2] (y / (|x| + |y|), continued
+  // through x < 0). Both increase with the angle at a slope in [1/2, 1]; a bin spans at most a
+  // quarter of a step, so it holds at most one border. A bin with one border (with a margin) gives
+  // that border's exact test and the sector before it; a bin without gives the sector itself.
+  struct Bin {
+    double border_cos;  // the border's (cos, sin) for the exact test, when tested
+    double border_sin;
+    int before;  // the column (unwrapped row) before the border, or of the whole bin
+    int tested;  // 1 when the bin holds a border, else 0
+  };
+  double column_bin_scale_ = 0.0;
+  double row_bin_scale_ = 0.0;
+  std::vector<Bin> column_bins_;
+  std::vector<Bin> row_bins_;
   std::vector<Eigen::Vector3d> center_directions_;  // per sector
   std::vector<double> range_;                       // per sector, +inf when empty
   std::vector<int> slot_;                           // per sector, index into points_ or -1
-  std::vector<int> nearest_;  // per sector, index of the nearest input point (when range_ finite)
-  std::vector<Eigen::Vector3d> points_;  // compacted, row-major
+  // Per sector during Build(): the smallest squared range so far and its input point.
+  struct Nearest {
+    double range2;
+    int point;
+  };
+  std::vector<Nearest> nearest_;
+  // Compacted, row-major: the first occupied_count_ entries (sized for every sector once).
+  std::vector<Eigen::Vector3d> points_;
   std::vector<int> occupied_;
+  size_t occupied_count_ = 0;
   int skipped_ = 0;
 };
 

@@ -23,6 +23,12 @@ uint32_t HashKey(uint64_t key) {
   return static_cast<uint32_t>(key >> 32);
 }
 
+// std::floor for finite values that fit, inline (the libm call costs more than the arithmetic).
+int64_t FloorToInt(double v) {
+  const auto t = static_cast<int64_t>(v);
+  return t - static_cast<int64_t>(v < static_cast<double>(t));
+}
+
 uint32_t NextPowerOfTwo(uint32_t n) {
   uint32_t p = 1;
   while (p < n) p <<= 1;
@@ -61,10 +67,12 @@ void SubgoalSelector::AddRaw(const Eigen::Vector3d& c, TargetKind kind,
                              const Eigen::Vector3d& goal_R) {
   // Squared distance orders like the distance; non-negative floats order like their bits.
   const float distance = static_cast<float>((c - goal_R).squaredNorm());
-  order_keys_.push_back((static_cast<uint64_t>(std::bit_cast<uint32_t>(distance)) << 32) |
-                        static_cast<uint32_t>(raw_candidates_.size()));
-  raw_candidates_.push_back(c);
-  raw_kinds_.push_back(kind);
+  // The buffers hold room for every candidate a sector matrix can give (GenerateRaw()).
+  const int r = raw_count_++;
+  order_keys_[r] =
+      (static_cast<uint64_t>(std::bit_cast<uint32_t>(distance)) << 32) | static_cast<uint32_t>(r);
+  raw_candidates_[r] = c;
+  raw_kinds_[r] = kind;
 }
 
 bool SubgoalSelector::Fits(int k, double radius_m) const {
@@ -84,9 +92,15 @@ void SubgoalSelector::GenerateCandidates(const SectorMatrix& sectors, const Eige
 
 void SubgoalSelector::GenerateRaw(const SectorMatrix& sectors, const Eigen::Vector3d& goal_R,
                                   double radius_m) {
-  raw_candidates_.clear();
-  raw_kinds_.clear();
-  order_keys_.clear();
+  // At most one candidate per (sector, neighbour) pair: room for 8 per occupied sector, so
+  // AddRaw() needs no capacity check (the buffers only grow).
+  raw_count_ = 0;
+  const size_t most = 8 * sectors.occupied_sectors().size();
+  if (raw_candidates_.size() < most) {
+    raw_candidates_.resize(most);
+    raw_kinds_.resize(most);
+    order_keys_.resize(most);
+  }
   const int columns = sectors.columns();
   const double diameter = 2.0 * radius_m;
   const std::span<const Eigen::Vector3d> points = sectors.points();
@@ -94,65 +108,90 @@ void SubgoalSelector::GenerateRaw(const SectorMatrix& sectors, const Eigen::Vect
   const int rows = sectors.rows();
   const std::span<const int> slots = sectors.slots();
   const double diameter2 = diameter * diameter;
-  int i = 0;  // row of occupied[s], advanced along the row-major list (no division per sector)
-  for (size_t s = 0; s < occupied.size(); ++s) {
-    while (occupied[s] >= (i + 1) * columns) ++i;
-    const int j = occupied[s] - i * columns;
-    const Eigen::Vector3d& p = points[s];
-    // Row bases of the previous, this and the next row (the azimuth wraps).
+  // Row by row over the row-major occupied list: the row bases of the previous, this and the
+  // next row (the azimuth wraps) once per row, no division per sector.
+  const int* slot_table = slots.data();
+  size_t s = 0;
+  for (int i = 0; i < rows && s < occupied.size(); ++i) {
     const int base[3] = {(i == 0 ? rows - 1 : i - 1) * columns, i * columns,
                          (i + 1 == rows ? 0 : i + 1) * columns};
-    // One pass over the 8 neighbours.
-    // Gap candidates (thesis 3.2, item 1): contiguous sectors whose points are farther apart than
-    // the robot's diameter give the midpoint of the two points; each unordered pair once, from
-    // its first sector in row-major order (the forward offsets).
-    // Edge candidates (item 2): an occupied sector with an empty neighbour is an obstacle edge
-    // against free space. The candidate lies a robot diameter beside the edge point, across the
-    // line of sight toward the empty neighbour: p + 2R t, t the unit vector perpendicular to p's
-    // direction that points toward the empty sector's centre direction.
-    Eigen::Vector3d u_p;
-    bool have_u_p = false;
-    for (const auto& offset : kNeighbours) {
-      const int j2 = j + offset.dj;
-      if (j2 < 0 || j2 >= columns) continue;
-      const int k2 = base[offset.di + 1] + j2;
-      const int slot = slots[k2];
-      if (slot >= 0) {
-        if (!offset.forward) continue;
-        const Eigen::Vector3d& q = points[slot];
-        if ((p - q).squaredNorm() > diameter2) {
-          AddRaw(0.5 * (p + q), TargetKind::kGapCandidate, goal_R);
+    const int row_end = base[1] + columns;
+    for (; s < occupied.size() && occupied[s] < row_end; ++s) {
+      const int j = occupied[s] - base[1];
+      const Eigen::Vector3d& p = points[s];
+      // One pass over the 8 neighbours.
+      // Gap candidates (thesis 3.2, item 1): contiguous sectors whose points are farther apart than
+      // the robot's diameter give the midpoint of the two points; each unordered pair once, from
+      // its first sector in row-major order (the forward offsets).
+      // Edge candidates (item 2): an occupied sector with an empty neighbour is an obstacle edge
+      // against free space. The candidate lies a robot diameter beside the edge point, across the
+      // line of sight toward the empty neighbour: p + 2R t, t the unit vector perpendicular to p's
+      // direction that points toward the empty sector's centre direction.
+      // Most sectors of a scan are inside a surface: all eight neighbours occupied, so no edge
+      // candidate, and only the four forward gap tests (in kNeighbours' order).
+      if (j > 0 && j + 1 < columns) {
+        const int* up = slot_table + base[0] + j;
+        const int* mid = slot_table + base[1] + j;
+        const int* down = slot_table + base[2] + j;
+        if ((up[-1] | up[0] | up[1] | mid[-1] | mid[1] | down[-1] | down[0] | down[1]) >= 0) {
+          for (const int slot : {mid[1], down[-1], down[0], down[1]}) {
+            const Eigen::Vector3d& q = points[slot];
+            if ((p - q).squaredNorm() > diameter2) {
+              AddRaw(0.5 * (p + q), TargetKind::kGapCandidate, goal_R);
+            }
+          }
+          continue;
         }
-        continue;
       }
-      if (!have_u_p) {
-        u_p = p.normalized();
-        have_u_p = true;
+      Eigen::Vector3d u_p;
+      bool have_u_p = false;
+      for (const auto& offset : kNeighbours) {
+        const int j2 = j + offset.dj;
+        if (j2 < 0 || j2 >= columns) continue;
+        const int k2 = base[offset.di + 1] + j2;
+        const int slot = slots[k2];
+        if (slot >= 0) {
+          if (!offset.forward) continue;
+          const Eigen::Vector3d& q = points[slot];
+          if ((p - q).squaredNorm() > diameter2) {
+            AddRaw(0.5 * (p + q), TargetKind::kGapCandidate, goal_R);
+          }
+          continue;
+        }
+        if (!have_u_p) {
+          u_p = p.normalized();
+          have_u_p = true;
+        }
+        const Eigen::Vector3d& u_n = sectors.center_direction_at(k2);
+        const Eigen::Vector3d t = u_n - u_n.dot(u_p) * u_p;
+        const double t_norm = t.norm();
+        // Near the poles the empty sector's centre can coincide with p's direction: no sideways
+        // direction is defined there, so that pair gives no candidate.
+        if (t_norm < 1e-6) continue;
+        AddRaw(p + (diameter / t_norm) * t, TargetKind::kEdgeCandidate, goal_R);
       }
-      const Eigen::Vector3d& u_n = sectors.center_direction_at(k2);
-      const Eigen::Vector3d t = u_n - u_n.dot(u_p) * u_p;
-      const double t_norm = t.norm();
-      // Near the poles the empty sector's centre can coincide with p's direction: no sideways
-      // direction is defined there, so that pair gives no candidate.
-      if (t_norm < 1e-6) continue;
-      AddRaw(p + (diameter / t_norm) * t, TargetKind::kEdgeCandidate, goal_R);
     }
   }
   // Tried order: increasing distance to the goal (ties by generation order, deterministic). A
   // min-heap, built in O(n) and popped one candidate at a time: only the tried prefix is ordered.
-  const int raw = static_cast<int>(raw_candidates_.size());
-  std::make_heap(order_keys_.begin(), order_keys_.end(), std::greater<uint64_t>());
+  const int raw = raw_count_;
+  std::make_heap(order_keys_.begin(), order_keys_.begin() + raw, std::greater<uint64_t>());
   // Merge candidates within R of each other, keeping the one nearest the goal: greedy in tried
   // order over a grid of side R, where a kept candidate within R lies in one of the 27 cells
   // around the candidate's. Kept candidates are at least R apart, so a cell holds only a few.
   sorted_candidates_.clear();
   sorted_kinds_.clear();
+  // A slot is in use when its stamp is this step's: no clearing of the table per step.
   const uint32_t table = NextPowerOfTwo(std::max(16, 2 * raw));
-  merge_table_key_.assign(table, 0);
-  merge_table_head_.assign(table, -1);
+  if (merge_table_stamp_.size() != table || ++merge_stamp_ == 0) {
+    merge_table_key_.assign(table, 0);
+    merge_table_head_.assign(table, -1);
+    merge_table_stamp_.assign(table, 0);
+    merge_stamp_ = 1;
+  }
   merge_next_.clear();
   merge_radius_m_ = radius_m;
-  heap_size_ = order_keys_.size();
+  heap_size_ = static_cast<size_t>(raw);
 }
 
 bool SubgoalSelector::MergeNext() {
@@ -164,16 +203,17 @@ bool SubgoalSelector::MergeNext() {
     const int r = static_cast<int>(order_keys_[--heap_size_] & 0xffffffffu);
     const Eigen::Vector3d& c = raw_candidates_[r];
     int64_t cell[3];
-    for (int a = 0; a < 3; ++a) cell[a] = static_cast<int64_t>(std::floor(c[a] * inv));
+    for (int a = 0; a < 3; ++a) cell[a] = FloorToInt(c[a] * inv);
     bool merged = false;
     for (int dx = -1; dx <= 1 && !merged; ++dx) {
       for (int dy = -1; dy <= 1 && !merged; ++dy) {
         for (int dz = -1; dz <= 1 && !merged; ++dz) {
           const uint64_t other = PackKey(cell[0] + dx, cell[1] + dy, cell[2] + dz);
           uint32_t slot = HashKey(other) & mask;
-          while (merge_table_head_[slot] >= 0 && merge_table_key_[slot] != other) {
+          while (merge_table_stamp_[slot] == merge_stamp_ && merge_table_key_[slot] != other) {
             slot = (slot + 1) & mask;
           }
+          if (merge_table_stamp_[slot] != merge_stamp_) continue;
           for (int k = merge_table_head_[slot]; k >= 0; k = merge_next_[k]) {
             if ((sorted_candidates_[k] - c).squaredNorm() < merge2) {
               merged = true;
@@ -186,9 +226,12 @@ bool SubgoalSelector::MergeNext() {
     if (merged) continue;
     const uint64_t own = PackKey(cell[0], cell[1], cell[2]);
     uint32_t slot = HashKey(own) & mask;
-    while (merge_table_head_[slot] >= 0 && merge_table_key_[slot] != own) slot = (slot + 1) & mask;
+    while (merge_table_stamp_[slot] == merge_stamp_ && merge_table_key_[slot] != own) {
+      slot = (slot + 1) & mask;
+    }
     const int k = static_cast<int>(sorted_candidates_.size());
-    merge_next_.push_back(merge_table_head_[slot]);
+    merge_next_.push_back(merge_table_stamp_[slot] == merge_stamp_ ? merge_table_head_[slot] : -1);
+    merge_table_stamp_[slot] = merge_stamp_;
     merge_table_key_[slot] = own;
     merge_table_head_[slot] = k;
     sorted_candidates_.push_back(c);

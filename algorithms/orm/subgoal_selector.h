@@ -78,7 +78,7 @@ class SubgoalSelector {
   void set_require_fit(bool require_fit) { require_fit_ = require_fit; }
   bool require_fit() const { return require_fit_; }
   // Candidates generated before merging (last GenerateCandidates()).
-  int raw_candidate_count() const { return static_cast<int>(raw_candidates_.size()); }
+  int raw_candidate_count() const { return raw_count_; }
 
  private:
   TunnelChecker tunnel_;
@@ -93,6 +93,7 @@ class SubgoalSelector {
   // sorted_candidates_: true) or the list is exhausted (false).
   bool MergeNext();
 
+  int raw_count_ = 0;  // raw candidates in use at the front of the three buffers below
   std::vector<Eigen::Vector3d> raw_candidates_;
   std::vector<TargetKind> raw_kinds_;
   std::vector<uint64_t> order_keys_;  // (squared distance to goal, float bits) << 32 | raw index
@@ -101,8 +102,10 @@ class SubgoalSelector {
   std::vector<char> reachable_;
   // Merge grid (cell side R, open addressing) over the kept candidates.
   std::vector<uint64_t> merge_table_key_;
-  std::vector<int> merge_table_head_;  // first kept candidate of the cell, -1 for a free slot
-  std::vector<int> merge_next_;        // next kept candidate of the same cell
+  std::vector<int> merge_table_head_;        // first kept candidate of the cell
+  std::vector<uint32_t> merge_table_stamp_;  // a slot is in use when it holds merge_stamp_
+  uint32_t merge_stamp_ = 0;
+  std::vector<int> merge_next_;  // next kept candidate of the same cell
   double merge_radius_m_ = 0.3;
   size_t heap_size_ = 0;  // order_keys_[0, heap_size_) is the min-heap of untried candidates
   int tried_ = 0;

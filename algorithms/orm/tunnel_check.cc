@@ -36,6 +36,12 @@ uint32_t HashKey(uint64_t key) {
   return static_cast<uint32_t>(key);
 }
 
+// std::floor for finite values that fit, inline (the libm call costs more than the arithmetic).
+int64_t FloorToInt(double v) {
+  const auto t = static_cast<int64_t>(v);
+  return t - static_cast<int64_t>(v < static_cast<double>(t));
+}
+
 uint32_t NextPowerOfTwo(uint32_t n) {
   uint32_t p = 1;
   while (p < n) p <<= 1;
@@ -63,8 +69,12 @@ void RestrictHalfLine(double c0, double c1, double* lo, double* hi) {
 constexpr int kGrid = 6;
 constexpr double kGridCellPerR = 0.70710678 * (1.0 - 1e-9);  // cell side / R, times sqrt 2 < 1
 
+// A multiplication by the reciprocal (hoisted out of the loops once inlined) instead of a
+// division: any monotone map from coordinates to cells gives the same coverage answers, since a
+// query looks at every cell between those of q - R and q + R.
 int GridCell(double v, double radius_m) {
-  const int c = static_cast<int>(std::floor((v + 2.0 * radius_m) / (kGridCellPerR * radius_m)));
+  const int c =
+      static_cast<int>(FloorToInt((v + 2.0 * radius_m) * (1.0 / (kGridCellPerR * radius_m))));
   return std::clamp(c, 0, kGrid - 1);
 }
 
@@ -154,6 +164,21 @@ bool PairLeavesHole(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
   return false;
 }
 
+// A pseudo-angle of v (not zero) in [-2, 2]: y / (|x| + |y|) for x >= 0, continued through
+// x < 0 to +-2 at theta = +-pi; it increases with atan2(y, x) and has y's sign there too.
+double PseudoAngle(const Eigen::Vector2d& v) {
+  const double a = v.y() / (std::abs(v.x()) + std::abs(v.y()));
+  return v.x() >= 0.0 ? a : std::copysign(2.0, v.y()) - a;
+}
+
+// The sort key of the angular order as first written: atan2 quantised to 32 bits (about
+// 1.5e-9 rad), then the index.
+uint64_t AngleKey(const Eigen::Vector2d& v, int index) {
+  constexpr double kToKey = 4294967295.0 / kTwoPi;
+  const auto q = static_cast<uint64_t>((std::atan2(v.y(), v.x()) + std::numbers::pi) * kToKey);
+  return (q << 32) | static_cast<uint32_t>(index);
+}
+
 }  // namespace
 
 bool TunnelChecker::ClusterBlocks(std::span<const Eigen::Vector2d> projected, double radius_m,
@@ -170,14 +195,17 @@ bool TunnelChecker::ClusterBlocks(std::span<const Eigen::Vector2d> projected, do
   order.resize(k);
   keys.resize(k);
   const double on_axis2 = 1e-24 * radius_m * radius_m;
-  constexpr double kToKey = 4294967295.0 / kTwoPi;
+  // Angular order without atan2: the pseudo-angle (PseudoAngle) increases with the angle, so the
+  // order by it is the order by angle; the sort key is it quantised to 32 bits, then the index.
+  // Where two pseudo-angles are closer than kTie the order is settled by the atan2 key of the
+  // rule as first written (the angle quantised to 32 bits, then the index), so the order is that
+  // rule's exactly; kTie is far above both quantisation steps (about 1e-9).
+  constexpr double kToKey = 4294967295.0 / 4.0;
   for (int i = 0; i < k; ++i) {
     // A point projected onto xc itself has no angle; its disc is T itself, which it covers.
     if (projected[i].squaredNorm() <= on_axis2) return true;
-    angle[i] = std::atan2(projected[i].y(), projected[i].x());
-    // Sort key: the angle quantised to 32 bits (1.5e-9 rad), then the index. Points closer in
-    // angle than that may come out in either order; the gaps below use the exact angles.
-    const auto q = static_cast<uint64_t>((angle[i] + std::numbers::pi) * kToKey);
+    angle[i] = PseudoAngle(projected[i]);
+    const auto q = static_cast<uint64_t>((angle[i] + 2.0) * kToKey);
     keys[i] = (q << 32) | static_cast<uint32_t>(i);
   }
   // LSD radix sort on the 32 angle bits (the index bits start in order; the sort is stable).
@@ -190,11 +218,32 @@ bool TunnelChecker::ClusterBlocks(std::span<const Eigen::Vector2d> projected, do
     keys.swap(scratch->key_buffer);
   }
   for (int i = 0; i < k; ++i) order[i] = static_cast<int>(keys[i] & 0xffffffffu);
+  constexpr double kTie = 1e-8;
+  for (int i = 0; i + 1 < k;) {
+    int end = i + 1;  // [i, end): a run of near-equal pseudo-angles
+    while (end < k && angle[order[end]] - angle[order[end - 1]] < kTie) ++end;
+    if (end - i > 1) {
+      uint64_t* run = keys.data() + i;
+      for (int r = i; r < end; ++r) keys[r] = AngleKey(projected[order[r]], order[r]);
+      std::sort(run, run + (end - i));
+      for (int r = i; r < end; ++r) order[r] = static_cast<int>(keys[r] & 0xffffffffu);
+    }
+    i = end;
+  }
   // Step 7: the polygon through the points in angular order contains xc exactly when no angular
   // gap between consecutive points reaches pi (a gap of pi or more puts xc outside or on it).
+  // The sign of the cross product says which side of pi a gap is on; only where it is near 0
+  // (a gap near 0, pi or 2 pi) are the angles themselves compared.
   for (int i = 0; i < k; ++i) {
-    const double from = angle[order[i]];
-    const double to = i + 1 < k ? angle[order[i + 1]] : angle[order[0]] + kTwoPi;
+    const Eigen::Vector2d& a = projected[order[i]];
+    const Eigen::Vector2d& b = projected[order[i + 1 < k ? i + 1 : 0]];
+    const double cross = Cross(a, b);
+    if (cross * cross > 1e-18 * a.squaredNorm() * b.squaredNorm()) {
+      if (cross < 0.0) return false;
+      continue;
+    }
+    const double from = std::atan2(a.y(), a.x());
+    const double to = std::atan2(b.y(), b.x()) + (i + 1 < k ? 0.0 : kTwoPi);
     if (to - from >= std::numbers::pi) return false;
   }
   // Steps 8-9: a pair of consecutive discs that points at a hole in T opens the cluster.
@@ -231,9 +280,9 @@ bool TunnelChecker::ClusterBlocks(std::span<const Eigen::Vector2d> projected, do
 bool TunnelChecker::HasPointWithin(const Eigen::Vector3d& p_R, double distance_m) const {
   // distance_m <= cell side: every point that close lies in one of the 27 cells around p_R's.
   const double inv = 1.0 / cell_m_;
-  const int64_t cx = static_cast<int64_t>(std::floor(p_R.x() * inv));
-  const int64_t cy = static_cast<int64_t>(std::floor(p_R.y() * inv));
-  const int64_t cz = static_cast<int64_t>(std::floor(p_R.z() * inv));
+  const int64_t cx = FloorToInt(p_R.x() * inv);
+  const int64_t cy = FloorToInt(p_R.y() * inv);
+  const int64_t cz = FloorToInt(p_R.z() * inv);
   const double limit2 = distance_m * distance_m;
   for (int64_t dx = -1; dx <= 1; ++dx) {
     for (int64_t dy = -1; dy <= 1; ++dy) {
@@ -267,18 +316,17 @@ void TunnelChecker::Prepare(std::span<const Eigen::Vector3d> points_R, double ra
   const double inv = 1.0 / cell_m_;
   for (int k = 0; k < n; ++k) {
     const Eigen::Vector3d& p = points_R[k];
-    const uint32_t b = HashCell(static_cast<int64_t>(std::floor(p.x() * inv)),
-                                static_cast<int64_t>(std::floor(p.y() * inv)),
-                                static_cast<int64_t>(std::floor(p.z() * inv))) &
-                       bucket_mask_;
+    const uint32_t b =
+        HashCell(FloorToInt(p.x() * inv), FloorToInt(p.y() * inv), FloorToInt(p.z() * inv)) &
+        bucket_mask_;
     point_bucket_[k] = b;
-    ++bucket_start_[b + 1];
+    ++bucket_start_[b];
   }
-  for (uint32_t b = 0; b < buckets; ++b) bucket_start_[b + 1] += bucket_start_[b];
-  // Fill with a moving cursor per bucket: reuse bucket_start_ shifted, then restore.
-  for (int k = 0; k < n; ++k) bucket_points_[bucket_start_[point_bucket_[k]]++] = k;
-  for (uint32_t b = buckets; b > 0; --b) bucket_start_[b] = bucket_start_[b - 1];
-  bucket_start_[0] = 0;
+  // bucket_start_[b] becomes the end of bucket b; filling backwards moves it down to the start,
+  // and a bucket's points come out in increasing index order (no second pass to restore).
+  for (uint32_t b = 1; b < buckets; ++b) bucket_start_[b] += bucket_start_[b - 1];
+  bucket_start_[buckets] = n;
+  for (int k = n - 1; k >= 0; --k) bucket_points_[--bucket_start_[point_bucket_[k]]] = k;
 }
 
 void TunnelChecker::CollectNear(const Eigen::Vector3d& pb_R) {
@@ -297,9 +345,9 @@ void TunnelChecker::CollectNear(const Eigen::Vector3d& pb_R) {
   for (int s = 0; s < samples; ++s) {
     const double t = std::min(1.0, s * step / length);
     const Eigen::Vector3d c = t * pb_R;
-    const int64_t cx = static_cast<int64_t>(std::floor(c.x() * inv));
-    const int64_t cy = static_cast<int64_t>(std::floor(c.y() * inv));
-    const int64_t cz = static_cast<int64_t>(std::floor(c.z() * inv));
+    const int64_t cx = FloorToInt(c.x() * inv);
+    const int64_t cy = FloorToInt(c.y() * inv);
+    const int64_t cz = FloorToInt(c.z() * inv);
     for (int64_t dx = -1; dx <= 1; ++dx) {
       for (int64_t dy = -1; dy <= 1; ++dy) {
         for (int64_t dz = -1; dz <= 1; ++dz) {
@@ -342,7 +390,9 @@ void TunnelChecker::Union(int a, int b) {
 void TunnelChecker::Cluster() {
   // Step 2: clusters are the connected components of "closer than 2R". Local cells of side
   // 2R / sqrt(3) have a diagonal below 2R, so a cell's members are one cluster at once; two points
-  // closer than 2R are at most two cells apart on every axis.
+  // closer than 2R are at most two cells apart on every axis. The components do not depend on
+  // the order in which pairs are joined (the root is the smallest member), so any pair order
+  // gives the same clusters.
   const int n = static_cast<int>(near_.size());
   parent_.resize(n);
   member_next_.resize(n);
@@ -350,24 +400,44 @@ void TunnelChecker::Cluster() {
   for (int a = 0; a < n; ++a) parent_[a] = a;
   const double side = 2.0 * radius_m_ / std::sqrt(3.0) * (1.0 - 1e-12);
   const double inv = 1.0 / side;
+  // Open addressing with a stamp per slot (a slot is in use when it holds this query's stamp):
+  // no clearing per query. The table only grows.
   const uint32_t table = NextPowerOfTwo(std::max(16, 2 * n));
   const uint32_t mask = table - 1;
-  local_table_key_.assign(table, 0);
-  local_table_cell_.assign(table, -1);
+  if (local_table_stamp_.size() < table) {
+    local_table_key_.resize(table);
+    local_table_cell_.resize(table);
+    local_table_stamp_.assign(table, 0);
+    local_stamp_ = 0;
+  }
+  if (++local_stamp_ == 0) {
+    std::fill(local_table_stamp_.begin(), local_table_stamp_.end(), 0);
+    local_stamp_ = 1;
+  }
+  auto find_slot = [&](uint64_t key) {
+    uint32_t slot = HashKey(key) & mask;
+    while (local_table_stamp_[slot] == local_stamp_ && local_table_key_[slot] != key) {
+      slot = (slot + 1) & mask;
+    }
+    return slot;
+  };
   cell_key_.clear();
   cell_head_.clear();
+  cell_coord_.clear();
   for (int a = 0; a < n; ++a) {
     const Eigen::Vector3d& p = points_[near_[a]];
-    const uint64_t key = PackKey(static_cast<int64_t>(std::floor(p.x() * inv)),
-                                 static_cast<int64_t>(std::floor(p.y() * inv)),
-                                 static_cast<int64_t>(std::floor(p.z() * inv)));
-    uint32_t slot = HashKey(key) & mask;
-    while (local_table_cell_[slot] >= 0 && local_table_key_[slot] != key) slot = (slot + 1) & mask;
-    if (local_table_cell_[slot] < 0) {
+    const int64_t cx = FloorToInt(p.x() * inv);
+    const int64_t cy = FloorToInt(p.y() * inv);
+    const int64_t cz = FloorToInt(p.z() * inv);
+    const uint64_t key = PackKey(cx, cy, cz);
+    const uint32_t slot = find_slot(key);
+    if (local_table_stamp_[slot] != local_stamp_) {
+      local_table_stamp_[slot] = local_stamp_;
       local_table_key_[slot] = key;
       local_table_cell_[slot] = static_cast<int>(cell_key_.size());
       cell_key_.push_back(key);
       cell_head_.push_back(a);
+      cell_coord_.push_back({static_cast<int>(cx), static_cast<int>(cy), static_cast<int>(cz)});
       member_next_[a] = -1;
     } else {
       const int cell = local_table_cell_[slot];
@@ -389,9 +459,41 @@ void TunnelChecker::Cluster() {
       cell_hi_[c] = cell_hi_[c].cwiseMax(points_[near_[a]]);
     }
   }
+  // Joins cells c and d when some member pair is closer than 2R.
+  auto join = [&](int c, int d) {
+    if (Find(cell_head_[c]) == Find(cell_head_[d])) return;
+    const Eigen::Vector3d gap = (cell_lo_[d] - cell_hi_[c])
+                                    .cwiseMax(cell_lo_[c] - cell_hi_[d])
+                                    .cwiseMax(Eigen::Vector3d::Zero());
+    if (gap.squaredNorm() >= near2) return;
+    for (int a = cell_head_[c]; a >= 0; a = member_next_[a]) {
+      const Eigen::Vector3d& p = points_[near_[a]];
+      for (int b = cell_head_[d]; b >= 0; b = member_next_[b]) {
+        if ((points_[near_[b]] - p).squaredNorm() < near2) {
+          Union(a, b);
+          return;
+        }
+      }
+    }
+  };
   // Two passes: the face/edge/corner neighbours (offsets of at most 1) first, which in a dense
   // scene join almost everything, then the cells two apart, most of which then share a root.
+  // With few cells (a dense L' packs thousands of points into tens of cells) every pair of cells
+  // is looked at directly, which is cheaper than 62 hash probes per cell.
+  constexpr int kAllPairsCells = 96;
   for (int pass = 0; pass < 2; ++pass) {
+    if (cells <= kAllPairsCells) {
+      for (int c = 0; c < cells; ++c) {
+        const CellCoord& u = cell_coord_[c];
+        for (int d = c + 1; d < cells; ++d) {
+          const CellCoord& v = cell_coord_[d];
+          const int reach =
+              std::max({std::abs(u.x - v.x), std::abs(u.y - v.y), std::abs(u.z - v.z)});
+          if (reach == (pass == 0 ? 1 : 2)) join(c, d);
+        }
+      }
+      continue;
+    }
     for (int c = 0; c < cells; ++c) {
       const uint64_t key = cell_key_[c];
       for (int dx = 0; dx <= 2; ++dx) {
@@ -404,28 +506,9 @@ void TunnelChecker::Cluster() {
             const uint64_t other = key + (static_cast<uint64_t>(static_cast<int64_t>(dx)) << 42) +
                                    (static_cast<uint64_t>(static_cast<int64_t>(dy)) << 21) +
                                    static_cast<uint64_t>(static_cast<int64_t>(dz));
-            uint32_t slot = HashKey(other) & mask;
-            while (local_table_cell_[slot] >= 0 && local_table_key_[slot] != other) {
-              slot = (slot + 1) & mask;
-            }
-            if (local_table_cell_[slot] < 0) continue;
-            const int d = local_table_cell_[slot];
-            if (Find(cell_head_[c]) == Find(cell_head_[d])) continue;
-            const Eigen::Vector3d gap = (cell_lo_[d] - cell_hi_[c])
-                                            .cwiseMax(cell_lo_[c] - cell_hi_[d])
-                                            .cwiseMax(Eigen::Vector3d::Zero());
-            if (gap.squaredNorm() >= near2) continue;
-            bool joined = false;
-            for (int a = cell_head_[c]; a >= 0 && !joined; a = member_next_[a]) {
-              const Eigen::Vector3d& p = points_[near_[a]];
-              for (int b = cell_head_[d]; b >= 0; b = member_next_[b]) {
-                if ((points_[near_[b]] - p).squaredNorm() < near2) {
-                  Union(a, b);
-                  joined = true;
-                  break;
-                }
-              }
-            }
+            const uint32_t slot = find_slot(other);
+            if (local_table_stamp_[slot] != local_stamp_) continue;
+            join(c, local_table_cell_[slot]);
           }
         }
       }

@@ -96,6 +96,12 @@ class TunnelChecker {
   // Local grid over L' for the clustering (cell size 2R / sqrt(3), open addressing).
   std::vector<uint64_t> local_table_key_;
   std::vector<int> local_table_cell_;
+  std::vector<uint32_t> local_table_stamp_;  // a slot is in use when it holds local_stamp_
+  uint32_t local_stamp_ = 0;
+  struct CellCoord {
+    int x, y, z;
+  };
+  std::vector<CellCoord> cell_coord_;  // integer coordinates of each local cell
   std::vector<uint64_t> cell_key_;
   std::vector<int> cell_head_;            // first member (index into near_) of each local cell
   std::vector<Eigen::Vector3d> cell_lo_;  // bounding box of each local cell's members

@@ -1,6 +1,7 @@
-// The raster's coarse pass (blocks of cells surely covered by one cone, DirectionSolver) claims to
-// be exact: it only skips work whose result is already known. Checked here against the plain
-// per-row raster: every u_dom, the case, SD and the final direction must be bit-identical.
+// The raster's row skip (Options::coarse_raster: a cone's row is skipped when every column the
+// cone can reach there is covered already, DirectionSolver) claims to be exact: it only skips
+// work whose result is already known. Checked here against the plain per-row raster: every
+// u_dom, the case, SD and the final direction must be bit-identical.
 
 #include <gtest/gtest.h>
 
@@ -36,7 +37,7 @@ TEST(DirectionCoarseRaster, GivesTheSameDirectionsAsThePlainRaster) {
     DirectionSolver plain(plain_options);
     DirectionSolution a;
     DirectionSolution b;
-    // A dense room scan (large, overlapping cones: where the coarse pass skips the most).
+    // A dense room scan (large, overlapping cones: where the skip skips the most).
     const std::vector<testing::Box> room = {
         {{0, 0, -1.1}, {5, 5, 0.1}},       {{0, 0, 1.6}, {5, 5, 0.1}},  {{3.1, 0, 0}, {0.1, 5, 2}},
         {{0, 2.1, 0}, {5, 0.1, 2}},        {{0, -2.1, 0}, {5, 0.1, 2}}, {{-3.1, 0, 0}, {0.1, 5, 2}},

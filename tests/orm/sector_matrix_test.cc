@@ -187,5 +187,100 @@ TEST(SectorMatrixTest, AgreesWithPlainSphericalBinningOnARandomCloud) {
   EXPECT_EQ(mismatches, 0);
 }
 
+// The border rule (sector_matrix.h): with C_b the elevation between columns b and b + 1 and
+// B_b the azimuth between rows b and b + 1, a direction lies in the column j with
+// z cos C - h sin C <= 0 for the borders above it and > 0 for those below (that is, j counts the
+// borders with <= 0), and in the row i (unwrapped, `rows` is row 0) with
+// y cos B - x sin B <= 0 for B_{i-1} and > 0 for B_i (the azimuth test is a sign of
+// sin(theta - B), so it is only meaningful for the borders next to the direction, found here
+// from atan2). Reference: those tests on every candidate border; the matrix evaluates one per
+// angle after a table guess. Directions on every border and 1e-16 .. 1e-9 rad beside it, at
+// sector sizes that do and do not divide the circle, and random ones.
+TEST(SectorMatrixTest, BinsByTheDocumentedSignRuleExactlyAtSectorBorders) {
+  for (const double size_deg : {3.0, 1.0, 7.3, 0.5, 30.0}) {
+    const SectorMatrix m(size_deg * kDeg);
+    const double row_step = m.row_step_rad();
+    const double column_step = m.column_step_rad();
+    auto reference = [&](const Eigen::Vector3d& d) {
+      const double h = std::sqrt(d.x() * d.x() + d.y() * d.y());
+      int j = 0;
+      for (int b = 0; b + 1 < m.columns(); ++b) {
+        const double psi = kPi / 2 - (b + 0.5) * column_step;
+        j += d.z() * std::cos(psi) - h * std::sin(psi) <= 0.0;
+      }
+      if (h == 0.0) {
+        return std::make_pair(m.WrapRow(static_cast<int>(std::lround(kPi / row_step))), j);
+      }
+      auto at_or_before = [&](int b) {  // theta <= B_b, for a border next to the direction
+        const double theta = kPi - (b + 0.5) * row_step;
+        return d.y() * std::cos(theta) - d.x() * std::sin(theta) <= 0.0;
+      };
+      const double unwrapped = (kPi - std::atan2(d.y(), d.x())) / row_step;
+      int found = -1;
+      int solutions = 0;
+      for (int i = std::max(0, static_cast<int>(unwrapped) - 2);
+           i <= std::min(m.rows(), static_cast<int>(unwrapped) + 2); ++i) {
+        if (std::abs(i - unwrapped) > 1.5) continue;
+        if ((i == 0 || at_or_before(i - 1)) && (i == m.rows() || !at_or_before(i))) {
+          found = i;
+          ++solutions;
+        }
+      }
+      EXPECT_EQ(solutions, 1);
+      return std::make_pair(found == m.rows() ? 0 : found, j);
+    };
+    int checked = 0;
+    int on_border_mismatches = 0;
+    for (int i = 0; i <= m.rows(); ++i) {
+      for (int j = 0; j + 1 < m.columns(); ++j) {
+        const double theta = kPi - (i + 0.5) * row_step;
+        const double psi = kPi / 2 - (j + 0.5) * column_step;
+        for (const double dt : {0.0, 1e-16, -1e-16, 1e-12, -1e-9, 0.25 * row_step}) {
+          for (const double dp : {0.0, 2e-16, -1e-15, 1e-12, -0.3 * column_step}) {
+            const Eigen::Vector3d d = Spherical(theta + dt, psi + dp, 2.5);
+            on_border_mismatches += m.SectorOf(d) != reference(d);
+            ++checked;
+          }
+        }
+      }
+    }
+    std::mt19937_64 rng(31);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    int random_mismatches = 0;
+    for (int n = 0; n < 20000; ++n) {
+      const Eigen::Vector3d d(gauss(rng), gauss(rng), gauss(rng));
+      random_mismatches += m.SectorOf(d) != reference(d);
+    }
+    EXPECT_GT(checked, 1000);
+    EXPECT_EQ(on_border_mismatches, 0) << size_deg;
+    EXPECT_EQ(random_mismatches, 0) << size_deg;
+  }
+}
+
+// Build() bins with the same rule as SectorOf(): each sector keeps the nearest of its points.
+TEST(SectorMatrixTest, BuildKeepsTheNearestPointOfEverySectorOfSectorOf) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> gauss(0.0, 2.0);
+  std::vector<Eigen::Vector3d> cloud(30000);
+  for (auto& p : cloud) p = Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
+  SectorMatrix m(2.0 * kDeg);
+  m.Build(cloud);
+  std::vector<int> nearest(m.rows() * m.columns(), -1);
+  for (int n = 0; n < static_cast<int>(cloud.size()); ++n) {
+    const auto [i, j] = m.SectorOf(cloud[n]);
+    int& k = nearest[m.Index(i, j)];
+    if (k < 0 || cloud[n].squaredNorm() < cloud[k].squaredNorm()) k = n;
+  }
+  for (int i = 0; i < m.rows(); ++i) {
+    for (int j = 0; j < m.columns(); ++j) {
+      const int k = nearest[m.Index(i, j)];
+      ASSERT_EQ(m.occupied(i, j), k >= 0) << i << " " << j;
+      if (k >= 0) {
+        EXPECT_EQ(m.point(i, j), cloud[k]);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace oabench::orm
