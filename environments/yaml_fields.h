@@ -88,7 +88,8 @@ class YamlReader {
         bool known = valid.empty();
         for (std::string_view name : valid) known = known || name == key;
         if (!key_node.IsScalar() || !known) {
-          reader.Fail(key_node, Child(key),
+          // A key that is no text (null, a sequence, a map) still gets a readable place.
+          reader.Fail(key_node, Child(key.empty() ? "(key)" : key),
                       "expected one of the keys " + Join(valid) + ", got unknown key " +
                           Describe(key_node));
         }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -260,13 +261,17 @@ void ParseSceneEntry(const YamlReader& reader, const YAML::Node& node, const std
 SuiteAvoider ParseAvoider(const YamlReader& reader, const YAML::Node& node,
                           const std::string& key) {
   SuiteAvoider avoider;
-  const YAML::Node* type_node = &node;
+  // A copy of the node (a handle), not a pointer: `fields` and what it holds end with the else
+  // branch below (a use after scope the suite_parser fuzz target found). Copy construction only:
+  // yaml-cpp's Node assignment would overwrite the document's node.
+  std::optional<YAML::Node> type_node;
   if (node.IsScalar()) {
+    type_node.emplace(node);
     avoider.type = reader.Text(node, key);
     avoider.id = avoider.type;
   } else {
     const Fields fields(reader, node, key, {"id", "type", "parameters"});
-    type_node = &fields.Required("type");
+    type_node.emplace(fields.Required("type"));
     avoider.type = reader.Text(*type_node, fields.Child("type"));
     avoider.id = avoider.type;
     if (const YAML::Node* n = fields.Find("id")) {
