@@ -12,6 +12,29 @@ add_compile_options(-Wall -Wextra)
 
 option(OABENCH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(OABENCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Robustness builds, each in a folder of its own (scripts/sanitize: build-asan, scripts/fuzz:
+# build-fuzz). Both instrument every target with AddressSanitizer and UndefinedBehaviorSanitizer;
+# UB aborts (no recovery) so that it fails the test that hit it instead of scrolling past.
+option(OABENCH_SANITIZE "Build everything with AddressSanitizer + UBSan (scripts/sanitize)" OFF)
+option(OABENCH_FUZZ "Build the libFuzzer targets of tests/fuzz; needs clang++ (scripts/fuzz)" OFF)
+if(OABENCH_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR
+    "OABENCH_FUZZ=ON needs clang (libFuzzer ships with it), but the C++ compiler is "
+    "${CMAKE_CXX_COMPILER_ID} (${CMAKE_CXX_COMPILER}). Configure a fresh build folder with "
+    "-DCMAKE_CXX_COMPILER=clang++ (Debian: clang and libclang-rt-14-dev), or run scripts/fuzz.")
+endif()
+if(OABENCH_SANITIZE OR OABENCH_FUZZ)
+  # -O1 keeps the sanitized suite fast enough to run whole; frame pointers give full stacks.
+  # float-cast-overflow (a double too large for the integer it is cast to, NaN included) is in
+  # clang's `undefined` but not gcc's: named so that both builds catch it.
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow
+    -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+if(OABENCH_FUZZ)
+  # Coverage feedback from every library; only the fuzz programs link the libFuzzer driver.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Every dependency is a Debian package that scripts/setup installs; nothing is vendored or
 # downloaded at build time.

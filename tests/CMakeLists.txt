@@ -17,6 +17,9 @@ oabench_test_program(orm_test orm oabench_algorithms)
 oabench_test_program(environments_test environments oabench_environments oabench_bullet fcl)
 oabench_test_program(metrics_test metrics oabench_metrics)
 oabench_test_program(experiments_test experiments oabench_experiments)
+# The fuzz targets' entry functions on every kept corpus input (tests/fuzz/README.md).
+add_subdirectory(fuzz)
+oabench_test_program(fuzz_test fuzz oabench_fuzz_entries)
 
 # The command-line tests run the real binary.
 if(TARGET experiments_test)

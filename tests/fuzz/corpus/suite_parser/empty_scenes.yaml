@@ -1,0 +1,4 @@
+name: x
+scenes: []
+avoiders:
+  - {id: "a|b", type: straight}
