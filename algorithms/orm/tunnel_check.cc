@@ -36,11 +36,17 @@ uint32_t HashKey(uint64_t key) {
   return static_cast<uint32_t>(key);
 }
 
-// std::floor for finite values that fit, inline (the libm call costs more than the arithmetic).
+// std::floor, inline (the libm call costs more than the arithmetic). Values beyond +-1e15 (and
+// NaN) are clamped first: casting them to int64 is undefined (found by the orm_step fuzz
+// target). Cells that far out only hold points the tunnels never reach.
 int64_t FloorToInt(double v) {
+  if (!(v > -1e15 && v < 1e15)) v = v > 0.0 ? 1e15 : -1e15;
   const auto t = static_cast<int64_t>(v);
   return t - static_cast<int64_t>(v < static_cast<double>(t));
 }
+
+// Beyond this many samples along one segment, CollectNear tests every point instead.
+constexpr double kMaxNearSamples = 65536.0;
 
 uint32_t NextPowerOfTwo(uint32_t n) {
   uint32_t p = 1;
@@ -314,8 +320,10 @@ void TunnelChecker::Prepare(std::span<const Eigen::Vector3d> points_R, double ra
     stamp_ = 0;
   }
   const double inv = 1.0 / cell_m_;
+  max_point_norm2_ = 0.0;
   for (int k = 0; k < n; ++k) {
     const Eigen::Vector3d& p = points_R[k];
+    max_point_norm2_ = std::max(max_point_norm2_, p.squaredNorm());
     const uint32_t b =
         HashCell(FloorToInt(p.x() * inv), FloorToInt(p.y() * inv), FloorToInt(p.z() * inv)) &
         bucket_mask_;
@@ -340,7 +348,22 @@ void TunnelChecker::CollectNear(const Eigen::Vector3d& pb_R) {
   const double length = std::sqrt(length2);
   const double near2 = 4.0 * radius_m_ * radius_m_;
   const double step = 1.5 * radius_m_;
-  const int samples = static_cast<int>(std::ceil(length / step)) + 1;
+  // No point projects beyond the farthest point's distance, so the samples stop there (exact:
+  // the later ones would find nothing new). Absurd inputs (a radius of 1e-300 m, points at
+  // 1e300 m) would still need more samples than there are points to test: then every point is
+  // tested directly, in index order (found by the orm_step fuzz target).
+  const double reach = std::min(length, std::sqrt(max_point_norm2_) + 2.0 * radius_m_ + step);
+  const double sample_count = std::ceil(reach / step) + 1.0;
+  if (!(sample_count <= kMaxNearSamples)) {
+    for (int k = 0; k < static_cast<int>(points_.size()); ++k) {
+      const Eigen::Vector3d& p = points_[k];
+      const double along = p.dot(pb_R) / length2;
+      if (along < 0.0 || along > 1.0) continue;
+      if ((p - along * pb_R).squaredNorm() < near2) near_.push_back(k);
+    }
+    return;
+  }
+  const int samples = static_cast<int>(sample_count);
   const double inv = 1.0 / cell_m_;
   for (int s = 0; s < samples; ++s) {
     const double t = std::min(1.0, s * step / length);

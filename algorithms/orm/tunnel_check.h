@@ -83,6 +83,7 @@ class TunnelChecker {
   double radius_m_ = 0.3;
   // Spatial hash of the step's points: cell size 3R, buckets by hashed cell coordinates, CSR.
   double cell_m_ = 0.9;
+  double max_point_norm2_ = 0.0;  // of the prepared points
   uint32_t bucket_mask_ = 0;
   std::vector<int> bucket_start_;  // size buckets + 1
   std::vector<int> bucket_points_;

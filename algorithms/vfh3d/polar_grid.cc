@@ -105,7 +105,9 @@ void PolarGrid::Clearance(std::span<const std::uint8_t> blocked, std::span<doubl
   std::make_heap(heap_.begin(), heap_.end(), later);
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), later);
-    const auto [distance, cell] = heap_.back();
+    // Plain variables, not a structured binding: clang 14 cannot capture those in the lambda.
+    const double distance = heap_.back().first;
+    const int cell = heap_.back().second;
     heap_.pop_back();
     if (distance > clearance_rad[cell]) continue;
     ForEachNeighbour(cell, [&](int next, double angle_rad) {
