@@ -138,6 +138,30 @@ namespace {
   row[wh] |= mh;
 }
 
+// Sets columns k_lo..k_hi of a row bitset of `cols` columns, the range taken around the azimuth
+// wrap (k_lo in [-cols, 2 cols), k_hi >= k_lo); a range of cols or more sets the whole row
+// (`valid`, `words` words).
+[[gnu::always_inline]] inline void SetWrappedColumns(uint64_t* row, int k_lo, int k_hi, int cols,
+                                                     const uint64_t* valid, int words) {
+  if (k_hi - k_lo + 1 >= cols) {
+    for (int w = 0; w < words; ++w) row[w] = valid[w];
+    return;
+  }
+  if (k_lo < 0) {
+    k_lo += cols;
+    k_hi += cols;
+  } else if (k_lo >= cols) {
+    k_lo -= cols;
+    k_hi -= cols;
+  }
+  if (k_hi < cols) {
+    SetBits(row, k_lo, k_hi);
+  } else {
+    SetBits(row, k_lo, cols - 1);
+    SetBits(row, 0, k_hi - cols);
+  }
+}
+
 }  // namespace
 
 void DirectionSolver::Rasterise(int g) {
@@ -246,26 +270,10 @@ void DirectionSolver::Rasterise(int g) {
         int k_lo = ioffset - static_cast<int>(offset - (t_axis - half));
         int k_hi = static_cast<int>(t_axis + half + offset) - ioffset;
         std::fill(mask, mask + words, uint64_t{0});
-        if (k_hi < k_lo) {
-          // A cone narrower than a column that holds no column centre covers no cell: the empty
-          // mask makes every row "covered already" (found by the orm_step fuzz target).
-        } else if (k_hi - k_lo + 1 >= cols) {
-          for (int w = 0; w < words; ++w) mask[w] = valid_[w];
-        } else {
-          if (k_lo < 0) {
-            k_lo += cols;
-            k_hi += cols;
-          } else if (k_lo >= cols) {
-            k_lo -= cols;
-            k_hi -= cols;
-          }
-          if (k_hi < cols) {
-            SetBits(mask, k_lo, k_hi);
-          } else {
-            SetBits(mask, k_lo, cols - 1);
-            SetBits(mask, 0, k_hi - cols);
-          }
-        }
+        // A cone narrower than a column that holds no column centre (k_hi < k_lo) covers no
+        // cell: the empty mask makes every row "covered already" (found by the orm_step fuzz
+        // target).
+        if (k_hi >= k_lo) SetWrappedColumns(mask, k_lo, k_hi, cols, valid_.data(), words);
       } else {
         for (int w = 0; w < words; ++w) mask[w] = valid_[w];
       }
@@ -289,33 +297,12 @@ void DirectionSolver::Rasterise(int g) {
       }
       const double ratio = a * row_inv_cos_[j] - b * row_tan_[j];
       if (ratio >= 1.0) continue;
-      // FastAcos for ratio < 1, scaled to columns (pi - r for negative ratios; -1 gives pi).
-      const double x = std::max(ratio, -1.0);
-      const double ax = std::abs(x);
-      const double r = std::sqrt(1.0 - ax) *
-                       (1.5707288 + ax * (-0.2121144 + ax * (0.0742610 + ax * -0.0187293)));
-      const double w = (x >= 0.0 ? r : kPi - r) * inv_col_step;
+      // The half-width in columns (ratios below -1 give pi).
+      const double w = FastAcos(ratio) * inv_col_step;
       // k_lo = ceil(t_axis - w), k_hi = floor(t_axis + w); both arguments exceed -cols_.
-      int k_lo = ioffset - static_cast<int>(offset - (t_axis - w));
-      int k_hi = static_cast<int>(t_axis + w + offset) - ioffset;
-      if (k_hi < k_lo) continue;
-      if (k_hi - k_lo + 1 >= cols) {
-        for (int v = 0; v < words; ++v) row[v] = valid_[v];
-        continue;
-      }
-      if (k_lo < 0) {
-        k_lo += cols;
-        k_hi += cols;
-      } else if (k_lo >= cols) {
-        k_lo -= cols;
-        k_hi -= cols;
-      }
-      if (k_hi < cols) {
-        SetBits(row, k_lo, k_hi);
-      } else {
-        SetBits(row, k_lo, cols - 1);
-        SetBits(row, 0, k_hi - cols);
-      }
+      const int k_lo = ioffset - static_cast<int>(offset - (t_axis - w));
+      const int k_hi = static_cast<int>(t_axis + w + offset) - ioffset;
+      if (k_hi >= k_lo) SetWrappedColumns(row, k_lo, k_hi, cols, valid_.data(), words);
     }
   }
   rasterised_[g] = true;
