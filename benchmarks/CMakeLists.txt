@@ -7,3 +7,11 @@ foreach(source ${bench_sources})
   target_link_libraries(${name} PRIVATE oabench_experiments oabench_bullet fcl benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE OABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+# The machine's yardstick (MRPT's ND called directly) needs MRPT's headers; without MRPT it is
+# not built.
+find_package(mrpt-nav QUIET)
+if(mrpt-nav_FOUND)
+  target_link_libraries(mrpt_nd_reference_bench PRIVATE mrpt::nav)
+else()
+  set_target_properties(mrpt_nd_reference_bench PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
