@@ -24,11 +24,12 @@ if(OABENCH_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     "-DCMAKE_CXX_COMPILER=clang++ (Debian: clang and libclang-rt-14-dev), or run scripts/fuzz.")
 endif()
 if(OABENCH_SANITIZE OR OABENCH_FUZZ)
-  # -O1 keeps the sanitized suite fast enough to run whole; frame pointers give full stacks.
+  # -O1 keeps the sanitized suite fast enough to run whole; frame pointers give full stacks, and
+  # line tables (-g1) give their file:line at a fraction of full debug information's build time.
   # float-cast-overflow (a double too large for the integer it is cast to, NaN included) is in
   # clang's `undefined` but not gcc's: named so that both builds catch it.
   add_compile_options(-fsanitize=address,undefined,float-cast-overflow
-    -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer -O1 -g)
+    -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 if(OABENCH_FUZZ)

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -31,10 +32,10 @@ TEST(SectorMatrixTest, ThreeDegreesGivesThe120By61MatrixOfTheThesis) {
 }
 
 TEST(SectorMatrixTest, RejectsNonPositiveOrHugeSectorSizes) {
-  EXPECT_THROW(SectorMatrix(0.0), std::invalid_argument);
-  EXPECT_THROW(SectorMatrix(-1.0), std::invalid_argument);
-  EXPECT_THROW(SectorMatrix(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
-  EXPECT_THROW(SectorMatrix(2.0), std::invalid_argument);
+  EXPECT_THROW(SectorMatrix{0.0}, std::invalid_argument);
+  EXPECT_THROW(SectorMatrix{-1.0}, std::invalid_argument);
+  EXPECT_THROW(SectorMatrix{std::numeric_limits<double>::quiet_NaN()}, std::invalid_argument);
+  EXPECT_THROW(SectorMatrix{2.0}, std::invalid_argument);
 }
 
 TEST(SectorMatrixTest, RowsRunFromPiDownwardAndColumnsFromTheUpperPole) {
@@ -201,13 +202,33 @@ TEST(SectorMatrixTest, BinsByTheDocumentedSignRuleExactlyAtSectorBorders) {
     const SectorMatrix m(size_deg * kDeg);
     const double row_step = m.row_step_rad();
     const double column_step = m.column_step_rad();
+    // The elevation borders' cosines and sines, computed once (the reference's rule is the same
+    // sign test at every border; computing them per query made this test take minutes).
+    std::vector<double> border_cos, border_sin;
+    for (int b = 0; b + 1 < m.columns(); ++b) {
+      const double psi = kPi / 2 - (b + 0.5) * column_step;
+      border_cos.push_back(std::cos(psi));
+      border_sin.push_back(std::sin(psi));
+    }
     auto reference = [&](const Eigen::Vector3d& d) {
       const double h = std::sqrt(d.x() * d.x() + d.y() * d.y());
-      int j = 0;
-      for (int b = 0; b + 1 < m.columns(); ++b) {
-        const double psi = kPi / 2 - (b + 0.5) * column_step;
-        j += d.z() * std::cos(psi) - h * std::sin(psi) <= 0.0;
+      // j = the number of borders b with z cos(psi_b) - h sin(psi_b) <= 0. psi_b falls with b,
+      // so the test holds for the first borders only, except that rounding may flip borders
+      // right at the direction: find the change by bisection, then count exactly over the
+      // borders near it (those further away are more than a sector from the direction, where
+      // the sign is far beyond rounding).
+      const int borders = static_cast<int>(border_cos.size());
+      auto at_or_above = [&](int b) { return d.z() * border_cos[b] - h * border_sin[b] <= 0.0; };
+      int lo = 0;
+      int hi = borders;  // at_or_above holds below lo and fails from hi on (up to rounding)
+      while (lo < hi) {
+        const int mid = (lo + hi) / 2;
+        if (at_or_above(mid)) lo = mid + 1; else hi = mid;
       }
+      const int window_lo = std::max(0, lo - 3);
+      const int window_hi = std::min(borders, lo + 3);
+      int j = window_lo;
+      for (int b = window_lo; b < window_hi; ++b) j += at_or_above(b);
       if (h == 0.0) {
         return std::make_pair(m.WrapRow(static_cast<int>(std::lround(kPi / row_step))), j);
       }
