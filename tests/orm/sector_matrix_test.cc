@@ -223,7 +223,10 @@ TEST(SectorMatrixTest, BinsByTheDocumentedSignRuleExactlyAtSectorBorders) {
       int hi = borders;  // at_or_above holds below lo and fails from hi on (up to rounding)
       while (lo < hi) {
         const int mid = (lo + hi) / 2;
-        if (at_or_above(mid)) lo = mid + 1; else hi = mid;
+        if (at_or_above(mid))
+          lo = mid + 1;
+        else
+          hi = mid;
       }
       const int window_lo = std::max(0, lo - 3);
       const int window_hi = std::min(borders, lo + 3);
