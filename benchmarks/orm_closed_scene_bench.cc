@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "algorithms/orm/orm_avoider.h"
+#include "benchmarks/closed_scenes.h"
 #include "environments/scene_source.h"
 #include "experiments/episode_runner.h"
 
@@ -50,7 +51,7 @@ const std::vector<KeptInput>& InputsOf(const std::string& source) {
   return keeper->inputs;
 }
 
-void BM_OrmStepClosedScene(benchmark::State& state, const std::string& source) {
+void BM_OrmStepClosedScene(benchmark::State& state, std::string source) {
   const std::vector<KeptInput>& inputs = InputsOf(source);
   OrmAvoider avoider;
   avoider.Reset();
@@ -67,15 +68,15 @@ void BM_OrmStepClosedScene(benchmark::State& state, const std::string& source) {
   state.counters["tunnel_checks"] =
       benchmark::Counter(tunnel_checks, benchmark::Counter::kAvgIterations);
 }
-BENCHMARK_CAPTURE(BM_OrmStepClosedScene, forest,
-                  std::string("gen:forest:seed=0:length=7,width=5,height=3"))
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OrmStepClosedScene, room,
-                  std::string("gen:room:seed=0:length=7,width=5,boxes=10"))
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_OrmStepClosedScene, pillar_maze,
-                  std::string("gen:pillar_maze:seed=0:rows=3,columns=3,cell=1.8"))
-    ->Unit(benchmark::kMillisecond);
+// One benchmark per closed scene, seed 0: BM_OrmStepClosedScene/forest, /room, /pillar_maze.
+[[maybe_unused]] const bool kRegistered = [] {
+  for (const bench::ClosedScene& scene : bench::kClosedScenes) {
+    benchmark::RegisterBenchmark((std::string("BM_OrmStepClosedScene/") + scene.generator).c_str(),
+                                 BM_OrmStepClosedScene, bench::ClosedSceneSource(scene, 0))
+        ->Unit(benchmark::kMillisecond);
+  }
+  return true;
+}();
 
 }  // namespace
 }  // namespace oabench

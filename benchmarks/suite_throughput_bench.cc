@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "benchmarks/closed_scenes.h"
 #include "experiments/suite.h"
 #include "experiments/suite_runner.h"
 
@@ -61,10 +62,9 @@ Suite OrmFullSensorSuite() {
   suite.keep_traces = false;
   std::vector<std::string> sources;
   for (int seed = 0; seed < 4; ++seed) {
-    const std::string s = std::to_string(seed);
-    sources.push_back("gen:forest:seed=" + s + ":length=7,width=5,height=3");
-    sources.push_back("gen:room:seed=" + s + ":length=7,width=5,boxes=10");
-    sources.push_back("gen:pillar_maze:seed=" + s + ":rows=3,columns=3,cell=1.8");
+    for (const bench::ClosedScene& scene : bench::kClosedScenes) {
+      sources.push_back(bench::ClosedSceneSource(scene, seed));
+    }
   }
   AddScenes(sources, &suite);
   suite.avoiders.push_back(SuiteAvoider{"orm", "orm", {}});
