@@ -13,6 +13,7 @@
 #include <random>
 #include <vector>
 
+#include "environments/random_draws.h"
 #include "tests/orm/synthetic_scan.h"
 
 inline std::atomic<long long> g_allocations{0};
@@ -46,8 +47,10 @@ inline std::vector<Box> ClutteredScene() {
   std::uniform_real_distribution<double> pos(-8.0, 8.0);
   std::uniform_real_distribution<double> size(0.1, 0.8);
   while (boxes.size() < 43) {
-    const Eigen::Vector3d c(pos(rng), pos(rng), 0.5 * pos(rng) / 8.0);
-    const Eigen::Vector3d h(size(rng), size(rng), size(rng) * 1.5);
+    const Eigen::Vector3d c =
+        DrawLastFirst<3>([&](int i) { return i == 2 ? 0.5 * pos(rng) / 8.0 : pos(rng); });
+    const Eigen::Vector3d h =
+        DrawLastFirst<3>([&](int i) { return i == 2 ? size(rng) * 1.5 : size(rng); });
     if ((c.head<2>().cwiseAbs() - h.head<2>()).maxCoeff() < 1.2) continue;
     boxes.push_back(Box{c, h});
   }
@@ -88,7 +91,7 @@ inline std::vector<Eigen::Vector3d> RawCloud(int n) {
   points.reserve(n);
   while (static_cast<int>(points.size()) < n) {
     const Box& b = boxes[pick(rng)];
-    Eigen::Vector3d local(unit(rng), unit(rng), unit(rng));
+    Eigen::Vector3d local = DrawLastFirst<3>([&](int) { return unit(rng); });
     const int f = face(rng);
     local[f / 2] = f % 2 ? 1.0 : -1.0;
     const Eigen::Vector3d p = b.center_R + local.cwiseProduct(b.half_extents_m);

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "algorithms/registry.h"
+#include "environments/random_draws.h"
 #include "experiments/episode_runner.h"
 
 namespace oabench {
@@ -27,7 +28,7 @@ Scene ClutteredScene() {
   std::uniform_real_distribution<double> size(0.2, 1.0);
   std::uniform_int_distribution<int> kind(0, 2);
   while (scene.obstacles.size() < 200) {
-    const Eigen::Vector3d center(coordinate(rng), coordinate(rng), coordinate(rng));
+    const Eigen::Vector3d center = DrawLastFirst<3>([&](int) { return coordinate(rng); });
     if ((center - scene.start_position_W).norm() < 2.5 ||
         (center - scene.goal_position_W).norm() < 2.5)
       continue;
@@ -36,11 +37,12 @@ Scene ClutteredScene() {
     obstacle.X_WB.translation() = center;
     const int shape = kind(rng);
     if (shape == 0) {
-      obstacle.shape.emplace<BoxShape>(Eigen::Vector3d(size(rng), size(rng), size(rng)));
+      obstacle.shape.emplace<BoxShape>(DrawLastFirst<3>([&](int) { return size(rng); }));
     } else if (shape == 1) {
       obstacle.shape.emplace<SphereShape>(size(rng) / 2);
     } else {
-      obstacle.shape.emplace<CylinderShape>(size(rng) / 2, 2 * size(rng));
+      const double height_m = 2 * size(rng);  // drawn first, as gcc did
+      obstacle.shape.emplace<CylinderShape>(size(rng) / 2, height_m);
     }
   }
   return scene;

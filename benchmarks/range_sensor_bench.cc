@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "environments/bullet_world.h"
+#include "environments/random_draws.h"
 #include "environments/range_sensor.h"
 #include "environments/scene.h"
 
@@ -30,15 +31,14 @@ Scene RandomPrimitives(int count, std::uint64_t seed) {
   scene.name = "200 random primitives";
   while (static_cast<int>(scene.obstacles.size()) < count) {
     Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-    X_WB.translation() = Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng));
-    X_WB.linear() = Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng))
-                        .normalized()
-                        .toRotationMatrix();
+    X_WB.translation() = DrawLastFirst<3>([&](int) { return coordinate(rng); });
+    const Eigen::Vector4d q = DrawLastFirst<4>([&](int) { return normal(rng); });
+    X_WB.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
     // Keep the robot 0.3 m clear of every obstacle's bounding sphere.
     const double clear_m = X_WB.translation().norm() - 0.3;
     switch (kind(rng)) {
       case 0: {
-        const Eigen::Vector3d edges(size(rng), size(rng), size(rng));
+        const Eigen::Vector3d edges = DrawLastFirst<3>([&](int) { return size(rng); });
         if (clear_m > 0.5 * edges.norm()) {
           scene.obstacles.push_back(MakeObstacle(BoxShape{edges}, X_WB));
         }

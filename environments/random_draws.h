@@ -5,6 +5,7 @@
 // implementation-defined, so the same seed would give other scenes and other sensor noise with
 // another standard library; std::mt19937_64 itself is fully specified. Every random choice in
 // the simulator draws through these functions from a generator passed in explicitly.
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -31,6 +32,17 @@ inline double Gaussian(std::mt19937_64& rng, double stddev) {
   const double u1 = 1.0 - UniformUnit(rng);  // in (0, 1]: log(u1) is finite
   const double u2 = UniformUnit(rng);
   return stddev * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+// A vector of N draws, draw(i) giving component i, drawn last component first. The order in which
+// a function's arguments are evaluated is unspecified (gcc: right to left, clang: left to right),
+// so `Vector3d(d(rng), d(rng), d(rng))` would be another vector with another compiler; last first
+// is the order the gcc builds that produced results/ happened to use.
+template <int N, class Draw>
+Eigen::Matrix<double, N, 1> DrawLastFirst(Draw&& draw) {
+  Eigen::Matrix<double, N, 1> v;
+  for (int i = N - 1; i >= 0; --i) v[i] = draw(i);
+  return v;
 }
 
 }  // namespace oabench

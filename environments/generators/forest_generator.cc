@@ -44,9 +44,9 @@ Scene GenerateForest(const ForestParameters& p, std::uint64_t seed) {
   for (int placed = 0, tries = 0; placed < count && tries < 100 * (count + 1); ++tries) {
     const bool sphere = Uniform(rng, 0, 1) < p.sphere_fraction;
     const double radius = Uniform(rng, p.min_radius_m, p.max_radius_m);
-    const Eigen::Vector3d c(Uniform(rng, 0, p.length_m),
-                            Uniform(rng, -p.width_m / 2, p.width_m / 2),
-                            Uniform(rng, 0, p.height_m));
+    const Eigen::Vector3d lo_m(0, -p.width_m / 2, 0), hi_m(p.length_m, p.width_m / 2, p.height_m);
+    const Eigen::Vector3d c =
+        DrawLastFirst<3>([&](int i) { return Uniform(rng, lo_m[i], hi_m[i]); });
     if (sphere) {
       if (!KeepsClearOfStartAndGoal(scene, c, radius)) continue;
       scene.obstacles.push_back(MakeSphere(c, radius));

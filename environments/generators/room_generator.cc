@@ -42,9 +42,9 @@ Scene GenerateRoom(const RoomParameters& p, std::uint64_t seed) {
   AddEnclosure({}, &scene);
   const int count = static_cast<int>(p.boxes);
   for (int placed = 0, tries = 0; placed < count && tries < 100 * (count + 1); ++tries) {
-    const Eigen::Vector3d size(Uniform(rng, p.min_size_m, p.max_size_m),
-                               Uniform(rng, p.min_size_m, p.max_size_m),
-                               Uniform(rng, p.min_size_m, std::min(p.max_size_m, p.height_m)));
+    const Eigen::Vector3d size = DrawLastFirst<3>([&](int i) {
+      return Uniform(rng, p.min_size_m, i == 2 ? std::min(p.max_size_m, p.height_m) : p.max_size_m);
+    });
     const bool floating = Uniform(rng, 0, 1) < p.floating_fraction;
     const double yaw = Uniform(rng, 0, 2 * std::numbers::pi);
     Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "algorithms/registry.h"
+#include "environments/random_draws.h"
 
 namespace oabench {
 namespace {
@@ -29,7 +30,7 @@ RandomInput MakeRandomInput(std::mt19937_64& rng, int index) {
   RandomInput r;
   const int n = count(rng);
   for (int k = 0; k < n; ++k) {
-    Eigen::Vector3d direction(unit(rng), unit(rng), unit(rng));
+    Eigen::Vector3d direction = DrawLastFirst<3>([&](int) { return unit(rng); });
     if (direction.norm() < 1e-3) direction = Eigen::Vector3d::UnitX();
     r.points_R.push_back(direction.normalized() * range_m(rng));
   }

@@ -10,6 +10,7 @@
 #include "algorithms/input_error.h"
 #include "algorithms/registry.h"
 #include "algorithms/vfh3d/vfh3d_avoider.h"
+#include "environments/random_draws.h"
 
 namespace oabench {
 namespace {
@@ -33,7 +34,7 @@ TEST(PolarGrid, ConeCoversExactlyTheCellsWithinItsAngle) {
   std::uniform_real_distribution<double> half_angle(0.01, 1.6);
   std::vector<double> histogram(grid.size());
   for (int trial = 0; trial < 200; ++trial) {
-    Vec u(unit(rng), unit(rng), unit(rng));
+    Vec u = DrawLastFirst<3>([&](int) { return unit(rng); });
     if (trial < 4) u = Vec(0, 0.01 * trial, trial % 2 ? 1 : -1);  // near the poles
     u.normalize();
     const double gamma = half_angle(rng);
@@ -174,7 +175,7 @@ TEST(Vfh3dAvoider, SealedInReportsNoSafeDirection) {
   std::mt19937_64 rng(3);
   std::normal_distribution<double> normal;
   for (int k = 0; k < 500; ++k) {
-    points.push_back(Vec(normal(rng), normal(rng), normal(rng)).normalized() * 0.5);
+    points.push_back(DrawLastFirst<3>([&](int) { return normal(rng); }).normalized() * 0.5);
   }
   AvoiderInput input;
   input.points_R = points;

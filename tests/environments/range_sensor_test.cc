@@ -13,6 +13,7 @@
 
 #include "algorithms/input_error.h"
 #include "environments/bullet_world.h"
+#include "environments/random_draws.h"
 #include "environments/scene.h"
 
 namespace oabench {
@@ -38,7 +39,8 @@ Eigen::Isometry3d At(const Eigen::Vector3d& p_W,
 
 Eigen::Matrix3d RandomRotation(std::mt19937_64& rng) {
   std::normal_distribution<double> normal;
-  Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
+  const Eigen::Vector4d c = DrawLastFirst<4>([&](int) { return normal(rng); });
+  Eigen::Quaterniond q(c[0], c[1], c[2], c[3]);
   return q.normalized().toRotationMatrix();
 }
 
@@ -104,11 +106,11 @@ Scene RandomScene(std::mt19937_64& rng, int count) {
     // One in ten within 1.5 m of the robot, to test near geometry.
     const double spread = scene.obstacles.size() % 10 == 0 ? 0.15 : 1.0;
     const Eigen::Vector3d center_W =
-        spread * Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng));
+        spread * DrawLastFirst<3>([&](int) { return coordinate(rng); });
     obstacle.X_WB = At(center_W, RandomRotation(rng));
     switch (kind(rng)) {
       case 0: {
-        const Eigen::Vector3d edges(size(rng), size(rng), size(rng));
+        const Eigen::Vector3d edges = DrawLastFirst<3>([&](int) { return size(rng); });
         obstacle.shape = BoxShape{edges};
         break;
       }
@@ -130,9 +132,8 @@ Scene RandomScene(std::mt19937_64& rng, int count) {
       default: {
         PointsShape points;
         for (int p = 0; p < 50; ++p) {
-          points.points_W.push_back(center_W + 0.5 * Eigen::Vector3d(coordinate(rng) / 10.0,
-                                                                     coordinate(rng) / 10.0,
-                                                                     coordinate(rng) / 10.0));
+          points.points_W.push_back(
+              center_W + 0.5 * DrawLastFirst<3>([&](int) { return coordinate(rng) / 10.0; }));
         }
         obstacle.shape = points;
         obstacle.X_WB = Eigen::Isometry3d::Identity();

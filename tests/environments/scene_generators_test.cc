@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -17,9 +19,9 @@ namespace oabench {
 namespace {
 
 // Everything a generator decides, as text, so two scenes compare with one EXPECT_EQ.
-std::string Fingerprint(const Scene& scene) {
+std::string Fingerprint(const Scene& scene, int digits = 17) {
   std::ostringstream out;
-  out.precision(17);
+  out.precision(digits);
   out << scene.start_position_W.transpose() << "|" << scene.goal_position_W.transpose() << "|"
       << scene.bounds_W.min().transpose() << "|" << scene.bounds_W.max().transpose() << "\n";
   for (const Obstacle& o : scene.obstacles) {
@@ -69,6 +71,39 @@ TEST(SceneGenerators, SameSeedSameSceneOtherSeedDiffers) {
     const std::string a = Fingerprint(Generate(entry.name, 7));
     EXPECT_EQ(a, Fingerprint(Generate(entry.name, 7))) << entry.name;
     EXPECT_NE(a, Fingerprint(Generate(entry.name, 8))) << entry.name;
+  }
+}
+
+// FNV-1a, 64 bits: a fixed hash (std::hash is implementation-defined).
+std::uint64_t Fnv1a(std::string_view text) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const char c : text) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+// The same seed gives the same scene with every compiler: each generator's seed-7 scene is pinned
+// by a hash of its fingerprint at 12 significant digits (so that a last-bit difference of a libm
+// function cannot break it). A clang build once drew a forest's centre coordinates and a room's
+// box sizes in another order than gcc (the order in which a constructor's arguments are evaluated
+// is unspecified), so seed 7 was another forest; the instrumented build (clang) runs this test
+// too. The pins were taken from the gcc Release build that produced results/.
+TEST(SceneGenerators, SameSeedSameSceneWithEveryCompiler) {
+  const std::map<std::string, std::uint64_t, std::less<>> pinned = {
+      {"bent_tube", 0xaa66b2fdc52f08deull}, {"doorways", 0x33a6c0694c4dee84ull},
+      {"forest", 0xcac7361cd647b747ull},    {"pillar_maze", 0x7117619a39596e7eull},
+      {"room", 0xc3813525672c7686ull},      {"u_trap", 0x691df2a39621582cull},
+  };
+  for (const SceneGeneratorEntry& entry : SceneGenerators()) {
+    const std::uint64_t hash = Fnv1a(Fingerprint(Generate(entry.name, 7), 12));
+    const auto pin = pinned.find(entry.name);
+    if (pin == pinned.end()) {
+      ADD_FAILURE() << entry.name << " has no pinned scene";
+      continue;
+    }
+    EXPECT_EQ(hash, pin->second) << entry.name;
   }
 }
 

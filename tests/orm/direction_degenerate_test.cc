@@ -13,6 +13,7 @@
 #include "algorithms/orm/direction_solver.h"
 #include "algorithms/orm/motion_constraints.h"
 #include "algorithms/orm/subspaces.h"
+#include "environments/random_draws.h"
 
 namespace oabench::orm {
 namespace {
@@ -210,7 +211,7 @@ TEST(DirectionDegenerate, Case5LinePointsIntoTheTargetHemisphere) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> normal;
   auto random_unit = [&] {
-    return Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+    return DrawLastFirst<3>([&](int) { return normal(rng); }).normalized();
   };
   for (int trial = 0; trial < 10000; ++trial) {
     std::array<Eigen::Vector3d, 4> u_dom = {random_unit(), random_unit(), random_unit(),

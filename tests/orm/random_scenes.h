@@ -10,6 +10,8 @@
 #include <random>
 #include <vector>
 
+#include "environments/random_draws.h"
+
 namespace oabench::orm::testing {
 
 struct RandomScene {
@@ -19,7 +21,7 @@ struct RandomScene {
 
 inline Eigen::Vector3d RandomUnit(std::mt19937_64& rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
-  Eigen::Vector3d v(normal(rng), normal(rng), normal(rng));
+  Eigen::Vector3d v = DrawLastFirst<3>([&](int) { return normal(rng); });
   const double n = v.norm();
   return n > 1e-12 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::UnitX();
 }
@@ -36,13 +38,20 @@ inline RandomScene MakeRandomScene(std::mt19937_64& rng, int max_clusters = 4,
   for (int c = 0; c < clusters; ++c) {
     Eigen::Vector3d dir = RandomUnit(rng);
     // Half of the clusters sit around the target direction, where they matter most.
-    if (unit(rng) < 0.5) dir = (u_t + 0.8 * unit(rng) * RandomUnit(rng)).normalized();
-    const double distance = min_distance_m + 3.5 * unit(rng) * unit(rng);
+    // One draw per statement (environments/random_draws.h, DrawLastFirst, says why), in the
+    // order the gcc builds used: an overloaded operator's right operand first.
+    if (unit(rng) < 0.5) {
+      const Eigen::Vector3d offset = RandomUnit(rng);
+      dir = (u_t + 0.8 * unit(rng) * offset).normalized();
+    }
+    const double u1 = unit(rng);
+    const double distance = min_distance_m + 3.5 * u1 * unit(rng);
     const Eigen::Vector3d center = dir * distance;
     const double spread = 0.05 + 0.6 * unit(rng);
     const int n = 1 + static_cast<int>(unit(rng) * max_cluster_points);
     for (int i = 0; i < n; ++i) {
-      Eigen::Vector3d p = center + spread * unit(rng) * RandomUnit(rng);
+      const Eigen::Vector3d offset = RandomUnit(rng);
+      Eigen::Vector3d p = center + spread * unit(rng) * offset;
       if (p.norm() < min_distance_m) p = p.normalized() * min_distance_m;
       scene.points_R.push_back(p);
     }

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "environments/random_draws.h"
+
 namespace oabench::orm {
 namespace {
 
@@ -163,7 +165,7 @@ TEST(SectorMatrixTest, AgreesWithPlainSphericalBinningOnARandomCloud) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> gauss(0.0, 3.0);
   std::vector<Eigen::Vector3d> cloud(20000);
-  for (auto& p : cloud) p = Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
+  for (auto& p : cloud) p = DrawLastFirst<3>([&](int) { return gauss(rng); });
   SectorMatrix m;
   m.Build(cloud);
   std::vector<double> nearest(m.rows() * m.columns(), std::numeric_limits<double>::infinity());
@@ -272,7 +274,7 @@ TEST(SectorMatrixTest, BinsByTheDocumentedSignRuleExactlyAtSectorBorders) {
     std::normal_distribution<double> gauss(0.0, 1.0);
     int random_mismatches = 0;
     for (int n = 0; n < 20000; ++n) {
-      const Eigen::Vector3d d(gauss(rng), gauss(rng), gauss(rng));
+      const Eigen::Vector3d d = DrawLastFirst<3>([&](int) { return gauss(rng); });
       random_mismatches += m.SectorOf(d) != reference(d);
     }
     EXPECT_GT(checked, 1000);
@@ -286,7 +288,7 @@ TEST(SectorMatrixTest, BuildKeepsTheNearestPointOfEverySectorOfSectorOf) {
   std::mt19937_64 rng(5);
   std::normal_distribution<double> gauss(0.0, 2.0);
   std::vector<Eigen::Vector3d> cloud(30000);
-  for (auto& p : cloud) p = Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng));
+  for (auto& p : cloud) p = DrawLastFirst<3>([&](int) { return gauss(rng); });
   SectorMatrix m(2.0 * kDeg);
   m.Build(cloud);
   std::vector<int> nearest(m.rows() * m.columns(), -1);

@@ -9,6 +9,8 @@
 #include <random>
 #include <vector>
 
+#include "environments/random_draws.h"
+
 namespace oabench::orm {
 namespace {
 
@@ -150,8 +152,8 @@ TEST(TunnelCheckTest, NearSetAndClustersMatchBruteForceOnRandomClouds) {
   std::uniform_real_distribution<double> coord(-4.0, 4.0);
   for (int trial = 0; trial < 40; ++trial) {
     std::vector<Eigen::Vector3d> cloud(1500);
-    for (auto& p : cloud) p = Eigen::Vector3d(coord(rng), coord(rng), coord(rng));
-    const Eigen::Vector3d pb(coord(rng), coord(rng), coord(rng));
+    for (auto& p : cloud) p = DrawLastFirst<3>([&](int) { return coord(rng); });
+    const Eigen::Vector3d pb = DrawLastFirst<3>([&](int) { return coord(rng); });
     TunnelChecker checker;
     checker.Prepare(cloud, kR);
     checker.IsReachable(pb);
@@ -250,7 +252,8 @@ Disagreement MeasureDisagreement(HoleRule rule, int trials, uint64_t seed) {
     if (kind == 0) {  // uniform in L''s cross-section, the disc of radius 2R
       const int k = 3 + static_cast<int>(unit(rng) * 18);
       while (static_cast<int>(points.size()) < k) {
-        const Eigen::Vector2d p(2 * kR * (2 * unit(rng) - 1), 2 * kR * (2 * unit(rng) - 1));
+        const Eigen::Vector2d p =
+            DrawLastFirst<2>([&](int) { return 2 * kR * (2 * unit(rng) - 1); });
         if (p.norm() < 2 * kR) points.push_back(p);
       }
     } else if (kind == 1) {  // noisy rings, sparse to dense, narrower to wider than the robot
@@ -268,7 +271,7 @@ Disagreement MeasureDisagreement(HoleRule rule, int trials, uint64_t seed) {
       const double a0 = 2 * kPi * unit(rng);
       const Eigen::Vector2d c(off * std::cos(a0), off * std::sin(a0));
       while (static_cast<int>(points.size()) < k) {
-        const Eigen::Vector2d p = c + 0.6 * kR * Eigen::Vector2d(gauss(rng), gauss(rng));
+        const Eigen::Vector2d p = c + 0.6 * kR * DrawLastFirst<2>([&](int) { return gauss(rng); });
         if (p.norm() < 2 * kR) points.push_back(p);
       }
     }
@@ -320,12 +323,12 @@ TEST(TunnelCheckTest, HasPointWithinMatchesBruteForce) {
   std::mt19937_64 rng(20261214);
   std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
   std::vector<Eigen::Vector3d> points(500);
-  for (auto& p : points) p = Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng));
+  for (auto& p : points) p = DrawLastFirst<3>([&](int) { return coordinate(rng); });
   TunnelChecker checker;
   checker.Prepare(points, 0.3);
   int hits = 0;
   for (int q = 0; q < 2000; ++q) {
-    const Eigen::Vector3d p(coordinate(rng), coordinate(rng), coordinate(rng));
+    const Eigen::Vector3d p = DrawLastFirst<3>([&](int) { return coordinate(rng); });
     for (double distance : {0.3, 0.6}) {
       bool expected = false;
       for (const auto& x : points) expected |= (x - p).norm() < distance;
