@@ -12,11 +12,12 @@ add_compile_options(-Wall -Wextra)
 
 option(OABENCH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(OABENCH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-# Robustness builds, each in a folder of its own (scripts/sanitize: build-asan, scripts/fuzz:
-# build-fuzz). Both instrument every target with AddressSanitizer and UndefinedBehaviorSanitizer;
-# UB aborts (no recovery) so that it fails the test that hit it instead of scrolling past.
+# The instrumented build (scripts/sanitize and scripts/fuzz share it, in build-instrumented/):
+# AddressSanitizer and UndefinedBehaviorSanitizer on every target; UB aborts (no recovery) so
+# that it fails the test that hit it instead of scrolling past.
 option(OABENCH_SANITIZE "Build everything with AddressSanitizer + UBSan (scripts/sanitize)" OFF)
-option(OABENCH_FUZZ "Build the libFuzzer targets of tests/fuzz; needs clang++ (scripts/fuzz)" OFF)
+option(OABENCH_FUZZ
+  "Also build the libFuzzer targets of tests/fuzz (implies OABENCH_SANITIZE; needs clang++)" OFF)
 if(OABENCH_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR
     "OABENCH_FUZZ=ON needs clang (libFuzzer ships with it), but the C++ compiler is "
@@ -27,14 +28,21 @@ if(OABENCH_SANITIZE OR OABENCH_FUZZ)
   # -O1 keeps the sanitized suite fast enough to run whole; frame pointers give full stacks, and
   # line tables (-g1) give their file:line at a fraction of full debug information's build time.
   # float-cast-overflow (a double too large for the integer it is cast to, NaN included) is in
-  # clang's `undefined` but not gcc's: named so that both builds catch it.
+  # clang's `undefined` but not gcc's: named so that both compilers catch it.
   add_compile_options(-fsanitize=address,undefined,float-cast-overflow
     -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+  # Statistical tests draw a tenth of their inputs here (tests/instrumented_build.h).
+  add_compile_definitions(OABENCH_INSTRUMENTED_BUILD)
 endif()
 if(OABENCH_FUZZ)
-  # Coverage feedback from every library; only the fuzz programs link the libFuzzer driver.
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # libFuzzer's feedback: edge counters in every library. Only counters, so that the sanitized
+  # tests can run in this same build at nearly the speed of a sanitized build without them (all
+  # of -fsanitize=fuzzer-no-link, comparison tracing included, made the ORM's statistical tests
+  # several times slower); the fuzz entry functions add comparison tracing
+  # (tests/fuzz/CMakeLists.txt). The sanitizer runtime defines the counters' hooks for the
+  # programs that do not link libFuzzer.
+  add_compile_options(-fsanitize-coverage=inline-8bit-counters,pc-table)
 endif()
 
 # Every dependency is a Debian package that scripts/setup installs; nothing is vendored or

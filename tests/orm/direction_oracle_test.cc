@@ -10,6 +10,7 @@
 #include <random>
 
 #include "algorithms/orm/direction_solver.h"
+#include "tests/instrumented_build.h"
 #include "tests/orm/brute_force_oracle.h"
 #include "tests/orm/random_scenes.h"
 
@@ -24,8 +25,10 @@ double AngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) / kDeg;
 }
 
+// The sanitized build checks the first 200 scenes of the same sequence against the same rates
+// (tests/instrumented_build.h).
 TEST(DirectionOracle, FastSolverAgreesWithBruteForceOnRandomScenes) {
-  constexpr int kScenes = 2000;
+  constexpr int kScenes = oabench::testing::InputCountForThisBuild(2000);
   // Oracle grid 1 deg: its u_dom is a cell centre within about one cell of the exact boundary.
   testing::BruteForceOracle oracle(1.0 * kDeg);
   DirectionSolver::Options options;

@@ -15,6 +15,7 @@
 
 #include "algorithms/input_error.h"
 #include "algorithms/registry.h"
+#include "tests/instrumented_build.h"
 #include "tests/orm/random_scenes.h"
 #include "tests/orm/synthetic_scan.h"
 
@@ -160,9 +161,10 @@ TEST(OrmAvoider, EnclosedRobotReportsNoReachableTarget) {
 // Property: for 100,000 seeded random inputs, degenerate ones included (no points, NaN and Inf
 // points, points inside the robot, goals straight above, beside, at the centre or exactly
 // toward a point), Step() never throws and returns a finite unit direction (Avoider::Step
-// checks the contract and throws std::logic_error otherwise).
+// checks the contract and throws std::logic_error otherwise). The sanitized build runs the
+// first 10,000 of the same sequence (tests/instrumented_build.h).
 TEST(OrmAvoider, PropertyFiniteUnitDirectionOnHundredThousandRandomInputs) {
-  constexpr int kInputs = 100000;
+  constexpr int kInputs = testing::InputCountForThisBuild(100000);
   std::mt19937_64 rng(314159);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   OrmAvoider avoider;
@@ -204,8 +206,8 @@ TEST(OrmAvoider, PropertyFiniteUnitDirectionOnHundredThousandRandomInputs) {
     ASSERT_NEAR(output.direction_R.norm(), 1.0, 1e-9) << "input " << k;
     ++cases[static_cast<int>(DebugValue(output, "case"))];
   }
-  // The inputs reach every case.
-  for (int c = 1; c <= 5; ++c) EXPECT_GT(cases[c], 100) << "case " << c;
+  // The inputs reach every case, each in more than 0.1% of them.
+  for (int c = 1; c <= 5; ++c) EXPECT_GT(cases[c], kInputs / 1000) << "case " << c;
 }
 
 }  // namespace
