@@ -32,7 +32,7 @@ if(OABENCH_SANITIZE OR OABENCH_FUZZ)
   add_compile_options(-fsanitize=address,undefined,float-cast-overflow
     -fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
-  # Statistical tests draw a tenth of their inputs here (tests/instrumented_build.h).
+  # Tests over many random inputs draw a tenth of them here (tests/instrumented_build.h).
   add_compile_definitions(OABENCH_INSTRUMENTED_BUILD)
 endif()
 if(OABENCH_FUZZ)

@@ -1,10 +1,10 @@
-// How many random inputs a statistical test draws in this build.
+// How many random inputs a test over many seeded random inputs draws in this build.
 //
 // The sanitized and fuzzing builds (scripts/sanitize, scripts/fuzz; CMake options
-// OABENCH_SANITIZE and OABENCH_FUZZ) run the code 5 to 20 times slower than Release. There the
-// statistical tests look for memory errors and undefined behaviour, which the first tenth of the
-// same seeded input sequence already exercises on every code path; the statistic each test
-// claims is asserted over the full count in the Release build's ctest (scripts/test).
+// OABENCH_SANITIZE and OABENCH_FUZZ) run the code 5 to 20 times slower than Release. There these
+// tests look for memory errors and undefined behaviour on the first tenth of the same seeded
+// input sequence; what each test claims (a rate, an agreement, bit-identical results) is
+// asserted over the full count in the Release build's ctest (scripts/test).
 
 #ifndef OABENCH_TESTS_INSTRUMENTED_BUILD_H_
 #define OABENCH_TESTS_INSTRUMENTED_BUILD_H_

@@ -4,12 +4,10 @@
 add_library(oabench_fuzz_entries STATIC orm_step_entry.cc parser_entries.cc)
 target_link_libraries(oabench_fuzz_entries PUBLIC oabench_experiments)
 target_compile_definitions(oabench_fuzz_entries PRIVATE OABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 if(OABENCH_FUZZ)
   # Comparison tracing where the input is decoded, on top of every library's edge counters.
   target_compile_options(oabench_fuzz_entries PRIVATE -fsanitize=fuzzer-no-link)
-endif()
-
-if(OABENCH_FUZZ)
   set(OABENCH_FUZZ_TARGETS)
   foreach(target orm_step:OrmStepEntry scene_parser:SceneParserEntry
                  suite_parser:SuiteParserEntry)
@@ -23,6 +21,7 @@ if(OABENCH_FUZZ)
     set_target_properties(${name}_fuzz PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
     list(APPEND OABENCH_FUZZ_TARGETS ${name}_fuzz)
   endforeach()
-  # `cmake --build build-instrumented --target fuzz` builds the three programs and what they link only.
+  # `cmake --build build-instrumented --target fuzz` builds the three programs and what they
+  # link only.
   add_custom_target(fuzz DEPENDS ${OABENCH_FUZZ_TARGETS})
 endif()

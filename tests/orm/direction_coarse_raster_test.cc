@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "algorithms/orm/direction_solver.h"
+#include "tests/instrumented_build.h"
 #include "tests/orm/random_scenes.h"
 #include "tests/orm/synthetic_scan.h"
 
@@ -47,9 +48,10 @@ TEST(DirectionCoarseRaster, GivesTheSameDirectionsAsThePlainRaster) {
     plain.Solve(dense, Eigen::Vector3d(2, -1, 0.3), 0.3, 0.6, &b);
     ExpectSame(a, b, -1);
     ++compared_dense;
-    // Random clusters, a third of them dense, some closer than R + Ds (anti-cones).
+    // Random clusters, a third of them dense, some closer than R + Ds (anti-cones); the
+    // sanitized build compares the first 30 (tests/instrumented_build.h).
     std::mt19937_64 rng(4242);
-    for (int scene = 0; scene < 300; ++scene) {
+    for (int scene = 0; scene < oabench::testing::InputCountForThisBuild(300); ++scene) {
       const bool dense_scene = scene % 3 == 0;
       const testing::RandomScene s = testing::MakeRandomScene(
           rng, dense_scene ? 12 : 4, dense_scene ? 60 : 8, scene % 5 == 0 ? 0.2 : 0.35);
