@@ -37,7 +37,7 @@ inline double Gaussian(std::mt19937_64& rng, double stddev) {
 // A vector of N draws, draw(i) giving component i, drawn last component first. The order in which
 // a function's arguments are evaluated is unspecified (gcc: right to left, clang: left to right),
 // so `Vector3d(d(rng), d(rng), d(rng))` would be another vector with another compiler; last first
-// is the order the gcc builds that produced results/ happened to use.
+// is the order the gcc builds used before, so their scenes and results stay as they were.
 template <int N, class Draw>
 Eigen::Matrix<double, N, 1> DrawLastFirst(Draw&& draw) {
   Eigen::Matrix<double, N, 1> v;

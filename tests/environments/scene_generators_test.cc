@@ -89,7 +89,7 @@ std::uint64_t Fnv1a(std::string_view text) {
 // function cannot break it). A clang build once drew a forest's centre coordinates and a room's
 // box sizes in another order than gcc (the order in which a constructor's arguments are evaluated
 // is unspecified), so seed 7 was another forest; the instrumented build (clang) runs this test
-// too. The pins were taken from the gcc Release build that produced results/.
+// too. The pins were taken from the gcc Release build before that was mended.
 TEST(SceneGenerators, SameSeedSameSceneWithEveryCompiler) {
   const std::map<std::string, std::uint64_t, std::less<>> pinned = {
       {"bent_tube", 0xaa66b2fdc52f08deull}, {"doorways", 0x33a6c0694c4dee84ull},
