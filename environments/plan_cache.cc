@@ -12,21 +12,13 @@
 #include <sstream>
 #include <type_traits>
 
+#include "environments/fnv1a.h"
+
 namespace oabench {
 
 namespace {
 
 constexpr const char* kFormat = "oabench reference plan v1";
-
-// FNV-1a 64 from a given offset basis.
-std::uint64_t Fnv1a(const std::string& text, std::uint64_t basis) {
-  std::uint64_t hash = basis;
-  for (const char c : text) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
-}
 
 void Write(std::ostream& out, const Eigen::Vector3d& v) {
   out << v.x() << ' ' << v.y() << ' ' << v.z();
@@ -97,8 +89,7 @@ std::string PlanCacheKey(const Scene& scene, const ReferencePlannerSettings& set
   WriteGeometry(scene, text);
   text << settings.CanonicalText();
   const std::string canonical = text.str();
-  return Hex(Fnv1a(canonical, 0xcbf29ce484222325ULL)) +
-         Hex(Fnv1a(canonical, 0x84222325cbf29ce4ULL));
+  return Hex(Fnv1a(canonical)) + Hex(Fnv1a(canonical, 0x84222325cbf29ce4ULL));
 }
 
 PlanCache::PlanCache(std::string folder) : folder_(std::move(folder)) {}

@@ -41,10 +41,10 @@ Scene GenerateForest(const ForestParameters& p, std::uint64_t seed) {
   // Trunks are long enough to reach through floor and ceiling whatever their tilt.
   const double tilt_max = p.max_tilt_deg * std::numbers::pi / 180;
   const double trunk_length = p.height_m / std::cos(tilt_max) + 2 * p.max_radius_m + 0.2;
+  const Eigen::Vector3d lo_m(0, -p.width_m / 2, 0), hi_m(p.length_m, p.width_m / 2, p.height_m);
   for (int placed = 0, tries = 0; placed < count && tries < 100 * (count + 1); ++tries) {
     const bool sphere = Uniform(rng, 0, 1) < p.sphere_fraction;
     const double radius = Uniform(rng, p.min_radius_m, p.max_radius_m);
-    const Eigen::Vector3d lo_m(0, -p.width_m / 2, 0), hi_m(p.length_m, p.width_m / 2, p.height_m);
     const Eigen::Vector3d c =
         DrawLastFirst<3>([&](int i) { return Uniform(rng, lo_m[i], hi_m[i]); });
     if (sphere) {

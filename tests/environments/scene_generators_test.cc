@@ -11,6 +11,7 @@
 
 #include "algorithms/input_error.h"
 #include "environments/collision_world.h"
+#include "environments/fnv1a.h"
 #include "environments/generators/generator_support.h"
 #include "environments/reference_planner.h"
 #include "environments/scene_source.h"
@@ -72,16 +73,6 @@ TEST(SceneGenerators, SameSeedSameSceneOtherSeedDiffers) {
     EXPECT_EQ(a, Fingerprint(Generate(entry.name, 7))) << entry.name;
     EXPECT_NE(a, Fingerprint(Generate(entry.name, 8))) << entry.name;
   }
-}
-
-// FNV-1a, 64 bits: a fixed hash (std::hash is implementation-defined).
-std::uint64_t Fnv1a(std::string_view text) {
-  std::uint64_t hash = 14695981039346656037ull;
-  for (const char c : text) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 1099511628211ull;
-  }
-  return hash;
 }
 
 // The same seed gives the same scene with every compiler: each generator's seed-7 scene is pinned
