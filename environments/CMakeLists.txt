@@ -16,6 +16,7 @@ add_library(oabench_environments
   range_sensor.cc
   reference_planner.cc
   robot_motion.cc
+  rotation_from_to.cc
   scene.cc
   scene_loader.cc
   sensor_faults.cc

@@ -7,6 +7,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "environments/rotation_from_to.h"
+
 namespace oabench {
 namespace {
 
@@ -158,8 +160,7 @@ bool CollisionWorld::SweptSphereCollides(const Eigen::Vector3d& from_W, const Ei
   impl.capsule->lz = length;
   impl.capsule->computeLocalAABB();
   // FCL's capsule lies along its local z axis, centred on its origin.
-  const Eigen::Quaterniond q =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), segment / length);
+  const Eigen::Quaterniond q = RotationFromTo(Eigen::Vector3d::UnitZ(), segment / length);
   fcl::Transform3d X_WC = fcl::Transform3d::Identity();
   X_WC.linear() = q.toRotationMatrix();
   X_WC.translation() = 0.5 * (from_W + to_W);

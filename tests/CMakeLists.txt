@@ -7,6 +7,16 @@ function(oabench_test_program name folder)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE OABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The headers nearly every test file parses, parsed once for all test programs (the first one
+  # compiles them): about a third of a test file's compile time went to them. Each file still
+  # includes what it uses. The programs share the definitions above, as reuse requires.
+  if(NOT TARGET algorithms_test OR name STREQUAL "algorithms_test")
+    target_precompile_headers(${name} PRIVATE
+      <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <cmath> <filesystem> <random> <string> <vector>)
+  else()
+    target_precompile_headers(${name} REUSE_FROM algorithms_test)
+  endif()
+  target_compile_options(${name} PRIVATE -Winvalid-pch)
   # Reference plans that tests compute are cached inside the build, not in the home folder.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     PROPERTIES ENVIRONMENT "OABENCH_PLAN_CACHE=${CMAKE_BINARY_DIR}/plan-cache")

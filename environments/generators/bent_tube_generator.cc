@@ -7,6 +7,7 @@
 
 #include "algorithms/input_error.h"
 #include "environments/generators/generator_support.h"
+#include "environments/rotation_from_to.h"
 
 namespace oabench::generators {
 
@@ -78,7 +79,7 @@ MeshShape TubeMesh(const Centreline& line, double radius_m) {
   for (int i = 0; i < rings; ++i) {
     const Eigen::Vector3d& t = line.tangents[i];
     if (i > 0) {
-      normal = Eigen::Quaterniond::FromTwoVectors(line.tangents[i - 1], t) * normal;
+      normal = RotationFromTo(line.tangents[i - 1], t) * normal;
       normal = (normal - normal.dot(t) * t).normalized();
     }
     const Eigen::Vector3d binormal = t.cross(normal);

@@ -6,6 +6,7 @@
 
 #include "algorithms/input_error.h"
 #include "environments/generators/generator_support.h"
+#include "environments/rotation_from_to.h"
 
 namespace oabench::generators {
 
@@ -64,8 +65,7 @@ Scene GenerateForest(const ForestParameters& p, std::uint64_t seed) {
         if (off_axis < radius + scene.robot_radius_m + kClearMargin_m) clear = false;
       }
       if (!clear) continue;
-      const Eigen::Matrix3d R =
-          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+      const Eigen::Matrix3d R = RotationFromTo(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
       scene.obstacles.push_back(MakeCylinder(base, radius, trunk_length, R));
     }
     ++placed;

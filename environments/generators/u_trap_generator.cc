@@ -6,6 +6,7 @@
 
 #include "algorithms/input_error.h"
 #include "environments/generators/generator_support.h"
+#include "environments/rotation_from_to.h"
 
 namespace oabench::generators {
 
@@ -43,9 +44,8 @@ Scene GenerateUTrap(const UTrapParameters& p, std::uint64_t seed) {
   const double roll = Uniform(rng, 0, 2 * std::numbers::pi);
   const Eigen::Vector3d e_u(std::cos(tilt), std::sin(tilt) * std::cos(azimuth),
                             std::sin(tilt) * std::sin(azimuth));
-  const Eigen::Matrix3d R_WT =
-      Eigen::AngleAxisd(roll, e_u).toRotationMatrix() *
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), e_u).toRotationMatrix();
+  const Eigen::Matrix3d R_WT = Eigen::AngleAxisd(roll, e_u).toRotationMatrix() *
+                               RotationFromTo(Eigen::Vector3d::UnitX(), e_u).toRotationMatrix();
   const Eigen::Vector3d start(0, 0, 0);
   const Eigen::Vector3d goal = start + (p.base_distance_m + p.goal_behind_m) * e_u;
   const double reach = std::max({p.width_m, p.span_m, p.depth_m}) + 4.0;
