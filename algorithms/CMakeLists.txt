@@ -16,20 +16,27 @@ target_include_directories(oabench_algorithms PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(oabench_algorithms PUBLIC Eigen3::Eigen)
 
 # MRPT's holonomic methods (ND, VFF) as published peers, behind the Avoider interface. MRPT
-# headers stay inside algorithms/mrpt/*.cc; the rest of the tree sees OABENCH_HAVE_MRPT only.
+# itself runs in a module loaded on first use (mrpt/holonomic_engine.h says why); the adapters
+# are plain code here, and the rest of the tree sees OABENCH_HAVE_MRPT only.
 option(OABENCH_WITH_MRPT "Build the mrpt_nd and mrpt_vff avoiders (needs libmrpt-nav-dev)" ON)
 if(OABENCH_WITH_MRPT)
   find_package(mrpt-nav QUIET)
   if(mrpt-nav_FOUND)
-    add_library(oabench_mrpt_avoiders OBJECT
+    add_library(oabench_mrpt_engine MODULE mrpt/mrpt_engine_module.cc)
+    target_include_directories(oabench_mrpt_engine PRIVATE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(oabench_mrpt_engine PRIVATE mrpt::nav)
+    target_sources(oabench_algorithms PRIVATE
+      mrpt/engine_loader.cc
       mrpt/holonomic_bridge.cc
       mrpt/horizontal_scan.cc
       mrpt/mrpt_nd_avoider.cc
       mrpt/mrpt_vff_avoider.cc
     )
-    target_include_directories(oabench_mrpt_avoiders PRIVATE ${PROJECT_SOURCE_DIR})
-    target_link_libraries(oabench_mrpt_avoiders PUBLIC Eigen3::Eigen mrpt::nav)
-    target_link_libraries(oabench_algorithms PRIVATE oabench_mrpt_avoiders)
+    set_source_files_properties(mrpt/engine_loader.cc PROPERTIES
+      COMPILE_DEFINITIONS "OABENCH_MRPT_ENGINE_PATH=\"$<TARGET_FILE:oabench_mrpt_engine>\"")
+    target_link_libraries(oabench_algorithms PRIVATE ${CMAKE_DL_LIBS})
+    # Every program that can make an MRPT avoider needs the module built.
+    add_dependencies(oabench_algorithms oabench_mrpt_engine)
     target_compile_definitions(oabench_algorithms PUBLIC OABENCH_HAVE_MRPT=1)
   else()
     message(STATUS "oabench: mrpt-nav not found; mrpt_nd and mrpt_vff are not built")

@@ -1,5 +1,6 @@
 #include "algorithms/mrpt/holonomic_bridge.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace oabench::mrpt_adapter {
@@ -14,29 +15,21 @@ void DescribeScanParameters(ParameterTable& table, double* sectors, double* refe
              "points within this height (m) of the robot's centre form the horizontal slice");
 }
 
-void RunHolonomicStep(mrpt::nav::CAbstractHolonomicReactiveMethod& method,
-                      const AvoiderInput& input, const HorizontalScanOptions& options,
-                      std::vector<double>* scan, HolonomicStep* step, AvoiderOutput* output) {
+void RunHolonomicStep(HolonomicEngine& engine, const AvoiderInput& input,
+                      const HorizontalScanOptions& options, std::vector<double>* scan,
+                      HolonomicStep* step, AvoiderOutput* output) {
   step->frame = MakeHorizontalFrame(input.R_WR);
   step->slice_points =
       BuildHorizontalScan(input.points_R, step->frame, input.robot.radius_m, options, scan);
   // MRPT's methods divide by the obstacle distance (VFF: 1 / d): keep contact finite.
   for (double& value : *scan) value = std::max(value, 1e-6);
 
-  auto& ni = step->input;
-  ni.obstacles.assign(scan->begin(), scan->end());
   const double x = input.goal_R.dot(step->frame.forward_R) / options.reference_distance_m;
   const double y = input.goal_R.dot(step->frame.left_R) / options.reference_distance_m;
   const double length = std::hypot(x, y);
   const double cut = length > 1.0 ? 1.0 / length : 1.0;
-  ni.targets.resize(1);
-  ni.targets[0] = mrpt::math::TPoint2D(x * cut, y * cut);
-  ni.maxRobotSpeed = 1.0;
-  ni.maxObstacleDist = 1.0;
-  ni.clearance = nullptr;
-
-  method.navigate(ni, step->output);
-  const double angle = step->output.desiredDirection;
+  engine.Navigate(*scan, x * cut, y * cut, &step->answer);
+  const double angle = step->answer.direction_rad;
   output->direction_R =
       std::isfinite(angle) ? DirectionOfAngle(step->frame, angle) : step->frame.forward_R;
 }

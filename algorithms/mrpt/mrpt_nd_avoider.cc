@@ -1,30 +1,31 @@
 #include "algorithms/mrpt/mrpt_nd_avoider.h"
 
-#include <mrpt/nav/holonomic/CHolonomicND.h>
+#include <memory>
 
-#include "algorithms/input_error.h"
 #include "algorithms/mrpt/holonomic_bridge.h"
 
 namespace oabench {
 
 struct MrptNdAvoider::Impl {
-  // Constructed directly: that gives MRPT's default options (initialize() on an empty config
-  // throws), which ApplyOptions() then overwrites with ours field by field.
-  std::unique_ptr<mrpt::nav::CHolonomicND> nd;
+  std::unique_ptr<mrpt_adapter::HolonomicEngine> nd;
   mrpt_adapter::HolonomicStep step;
 };
 
 namespace {
 
-void ApplyOptions(const MrptNdAvoider::Parameters& p, mrpt::nav::CHolonomicND::TOptions* o) {
-  o->factorWeights = {p.factor_free_space, p.factor_distance_in_sectors, p.factor_closer_to_target,
-                      p.factor_hysteresis};
-  o->WIDE_GAP_SIZE_PERCENT = p.wide_gap_size_percent;
-  o->MAX_SECTOR_DIST_FOR_D2_PERCENT = p.max_sector_dist_for_d2_percent;
-  o->RISK_EVALUATION_SECTORS_PERCENT = p.risk_evaluation_sectors_percent;
-  o->RISK_EVALUATION_DISTANCE = p.risk_evaluation_distance;
-  o->TOO_CLOSE_OBSTACLE = p.too_close_obstacle;
-  o->TARGET_SLOW_APPROACHING_DISTANCE = p.target_slow_approaching_distance;
+mrpt_adapter::NdOptions OptionsOf(const MrptNdAvoider::Parameters& p) {
+  mrpt_adapter::NdOptions o;
+  o.factor_weights[0] = p.factor_free_space;
+  o.factor_weights[1] = p.factor_distance_in_sectors;
+  o.factor_weights[2] = p.factor_closer_to_target;
+  o.factor_weights[3] = p.factor_hysteresis;
+  o.wide_gap_size_percent = p.wide_gap_size_percent;
+  o.max_sector_dist_for_d2_percent = p.max_sector_dist_for_d2_percent;
+  o.risk_evaluation_sectors_percent = p.risk_evaluation_sectors_percent;
+  o.risk_evaluation_distance = p.risk_evaluation_distance;
+  o.too_close_obstacle = p.too_close_obstacle;
+  o.target_slow_approaching_distance = p.target_slow_approaching_distance;
+  return o;
 }
 
 }  // namespace
@@ -59,23 +60,18 @@ ParameterTable MrptNdAvoider::Parameters::Describe() {
 void MrptNdAvoider::Parameters::Validate() const { CheckParameterRanges(*this, "mrpt_nd"); }
 
 MrptNdAvoider::Parameters MrptNdAvoider::LibraryDefaults() {
-  const mrpt::nav::CHolonomicND nd;
-  const auto& o = nd.options;
+  const mrpt_adapter::NdOptions o = mrpt_adapter::LoadEngineModule().nd_defaults();
   Parameters p;
-  if (o.factorWeights.size() != 4) {
-    throw std::logic_error("mrpt_nd: CHolonomicND has " + std::to_string(o.factorWeights.size()) +
-                           " factor weights, the adapter expects 4");
-  }
-  p.factor_free_space = o.factorWeights[0];
-  p.factor_distance_in_sectors = o.factorWeights[1];
-  p.factor_closer_to_target = o.factorWeights[2];
-  p.factor_hysteresis = o.factorWeights[3];
-  p.wide_gap_size_percent = o.WIDE_GAP_SIZE_PERCENT;
-  p.max_sector_dist_for_d2_percent = o.MAX_SECTOR_DIST_FOR_D2_PERCENT;
-  p.risk_evaluation_sectors_percent = o.RISK_EVALUATION_SECTORS_PERCENT;
-  p.risk_evaluation_distance = o.RISK_EVALUATION_DISTANCE;
-  p.too_close_obstacle = o.TOO_CLOSE_OBSTACLE;
-  p.target_slow_approaching_distance = o.TARGET_SLOW_APPROACHING_DISTANCE;
+  p.factor_free_space = o.factor_weights[0];
+  p.factor_distance_in_sectors = o.factor_weights[1];
+  p.factor_closer_to_target = o.factor_weights[2];
+  p.factor_hysteresis = o.factor_weights[3];
+  p.wide_gap_size_percent = o.wide_gap_size_percent;
+  p.max_sector_dist_for_d2_percent = o.max_sector_dist_for_d2_percent;
+  p.risk_evaluation_sectors_percent = o.risk_evaluation_sectors_percent;
+  p.risk_evaluation_distance = o.risk_evaluation_distance;
+  p.too_close_obstacle = o.too_close_obstacle;
+  p.target_slow_approaching_distance = o.target_slow_approaching_distance;
   return p;
 }
 
@@ -91,8 +87,7 @@ MrptNdAvoider::~MrptNdAvoider() = default;
 
 void MrptNdAvoider::DoReset() {
   // ND remembers its last sector (the hysteresis factor); a new object forgets it.
-  impl_->nd = std::make_unique<mrpt::nav::CHolonomicND>();
-  ApplyOptions(parameters_, &impl_->nd->options);
+  impl_->nd = mrpt_adapter::MakeNdEngine(OptionsOf(parameters_));
 }
 
 void MrptNdAvoider::DoStep(const AvoiderInput& input, AvoiderOutput* output) {
@@ -100,22 +95,20 @@ void MrptNdAvoider::DoStep(const AvoiderInput& input, AvoiderOutput* output) {
                                                     parameters_.reference_distance_m,
                                                     parameters_.slice_half_height_m};
   mrpt_adapter::RunHolonomicStep(*impl_->nd, input, options, &scan_, &impl_->step, output);
+  const mrpt_adapter::EngineAnswer& answer = impl_->step.answer;
   double situation = 0.0;
   double sector = -1.0;
   double gaps = 0.0;
-  if (const auto* log =
-          dynamic_cast<const mrpt::nav::CLogFileRecord_ND*>(impl_->step.output.logRecord.get())) {
-    situation = static_cast<double>(log->situation);
-    sector = log->selectedSector;
-    gaps = static_cast<double>(log->gaps_ini.size());
-    if (log->situation == mrpt::nav::CHolonomicND::SITUATION_NO_WAY_FOUND) {
-      output->status = AvoiderStatus::kNoSafeDirection;
-    }
+  if (answer.has_nd_log) {
+    situation = answer.situation;
+    sector = answer.selected_sector;
+    gaps = answer.gaps;
+    if (answer.no_way_found) output->status = AvoiderStatus::kNoSafeDirection;
   }
   output->debug.push_back({"situation", situation});
   output->debug.push_back({"selected_sector", sector});
   output->debug.push_back({"gaps", gaps});
-  output->debug.push_back({"mrpt_speed", impl_->step.output.desiredSpeed});
+  output->debug.push_back({"mrpt_speed", answer.speed});
   output->debug.push_back({"slice_points", static_cast<double>(impl_->step.slice_points)});
 }
 

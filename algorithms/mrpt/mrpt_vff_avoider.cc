@@ -1,14 +1,13 @@
 #include "algorithms/mrpt/mrpt_vff_avoider.h"
 
-#include <mrpt/nav/holonomic/CHolonomicVFF.h>
+#include <memory>
 
 #include "algorithms/mrpt/holonomic_bridge.h"
 
 namespace oabench {
 
 struct MrptVffAvoider::Impl {
-  // Constructed directly for MRPT's defaults (initialize() on an empty config throws).
-  std::unique_ptr<mrpt::nav::CHolonomicVFF> vff;
+  std::unique_ptr<mrpt_adapter::HolonomicEngine> vff;
   mrpt_adapter::HolonomicStep step;
 };
 
@@ -26,10 +25,10 @@ ParameterTable MrptVffAvoider::Parameters::Describe() {
 void MrptVffAvoider::Parameters::Validate() const { CheckParameterRanges(*this, "mrpt_vff"); }
 
 MrptVffAvoider::Parameters MrptVffAvoider::LibraryDefaults() {
-  const mrpt::nav::CHolonomicVFF vff;
+  const mrpt_adapter::VffOptions o = mrpt_adapter::LoadEngineModule().vff_defaults();
   Parameters p;
-  p.target_slow_approaching_distance = vff.options.TARGET_SLOW_APPROACHING_DISTANCE;
-  p.target_attractive_force = vff.options.TARGET_ATTRACTIVE_FORCE;
+  p.target_slow_approaching_distance = o.target_slow_approaching_distance;
+  p.target_attractive_force = o.target_attractive_force;
   return p;
 }
 
@@ -45,10 +44,8 @@ MrptVffAvoider::~MrptVffAvoider() = default;
 
 void MrptVffAvoider::DoReset() {
   // VFF keeps no memory, but a fresh object is the simplest proof of that.
-  impl_->vff = std::make_unique<mrpt::nav::CHolonomicVFF>();
-  impl_->vff->options.TARGET_SLOW_APPROACHING_DISTANCE =
-      parameters_.target_slow_approaching_distance;
-  impl_->vff->options.TARGET_ATTRACTIVE_FORCE = parameters_.target_attractive_force;
+  impl_->vff = mrpt_adapter::MakeVffEngine(
+      {parameters_.target_slow_approaching_distance, parameters_.target_attractive_force});
 }
 
 void MrptVffAvoider::DoStep(const AvoiderInput& input, AvoiderOutput* output) {
@@ -56,7 +53,7 @@ void MrptVffAvoider::DoStep(const AvoiderInput& input, AvoiderOutput* output) {
                                                     parameters_.reference_distance_m,
                                                     parameters_.slice_half_height_m};
   mrpt_adapter::RunHolonomicStep(*impl_->vff, input, options, &scan_, &impl_->step, output);
-  output->debug.push_back({"mrpt_speed", impl_->step.output.desiredSpeed});
+  output->debug.push_back({"mrpt_speed", impl_->step.answer.speed});
   output->debug.push_back({"slice_points", static_cast<double>(impl_->step.slice_points)});
 }
 
