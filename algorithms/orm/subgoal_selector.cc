@@ -5,6 +5,8 @@
 #include <cmath>
 #include <functional>
 
+#include "algorithms/orm/floor_to_int.h"
+
 namespace oabench::orm {
 namespace {
 
@@ -21,12 +23,6 @@ uint32_t HashKey(uint64_t key) {
   key ^= key >> 31;
   key *= 0xBF58476D1CE4E5B9ull;
   return static_cast<uint32_t>(key >> 32);
-}
-
-// std::floor for finite values that fit, inline (the libm call costs more than the arithmetic).
-int64_t FloorToInt(double v) {
-  const auto t = static_cast<int64_t>(v);
-  return t - static_cast<int64_t>(v < static_cast<double>(t));
 }
 
 uint32_t NextPowerOfTwo(uint32_t n) {

@@ -6,6 +6,8 @@
 #include <limits>
 #include <numbers>
 
+#include "algorithms/orm/floor_to_int.h"
+
 namespace oabench::orm {
 namespace {
 
@@ -34,15 +36,6 @@ uint32_t HashKey(uint64_t key) {
   key *= 0x94D049BB133111EBull;
   key ^= key >> 31;
   return static_cast<uint32_t>(key);
-}
-
-// std::floor, inline (the libm call costs more than the arithmetic). Values beyond +-1e15 (and
-// NaN) are clamped first: casting them to int64 is undefined (found by the orm_step fuzz
-// target). Cells that far out only hold points the tunnels never reach.
-int64_t FloorToInt(double v) {
-  if (!(v > -1e15 && v < 1e15)) v = v > 0.0 ? 1e15 : -1e15;
-  const auto t = static_cast<int64_t>(v);
-  return t - static_cast<int64_t>(v < static_cast<double>(t));
 }
 
 // Beyond this many samples along one segment, CollectNear tests every point instead.
