@@ -1,8 +1,10 @@
 #include <dlfcn.h>
 
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
+#include "algorithms/input_error.h"
 #include "algorithms/mrpt/holonomic_engine.h"
 
 namespace oabench::mrpt_adapter {
@@ -10,12 +12,23 @@ namespace oabench::mrpt_adapter {
 namespace {
 
 const EngineModule& Load() {
-  // OABENCH_MRPT_ENGINE_PATH: the module's file in this build (algorithms/CMakeLists.txt).
-  const std::string path = OABENCH_MRPT_ENGINE_PATH;
+  // The module's file in this build (OABENCH_MRPT_ENGINE_PATH, algorithms/CMakeLists.txt), or
+  // the one the environment variable OABENCH_MRPT_ENGINE names (a moved build). A wrong variable
+  // is the user's input (exit 2); a module missing from the build is not.
+  const char* chosen = std::getenv("OABENCH_MRPT_ENGINE");
+  const bool from_environment = chosen != nullptr && *chosen != '\0';
+  const std::string path = from_environment ? chosen : OABENCH_MRPT_ENGINE_PATH;
   auto fail = [&](const std::string& what) -> const EngineModule& {
-    throw std::runtime_error("the MRPT avoiders (mrpt_nd, mrpt_vff) run in " + path +
-                             ", built beside this program; " + what +
-                             " (rebuild with `cmake --build` in this build folder)");
+    const std::string message =
+        "the MRPT avoiders (mrpt_nd, mrpt_vff) run in " + path + ", " + what;
+    if (from_environment) {
+      throw InputError("OABENCH_MRPT_ENGINE=" + path + ": " + message +
+                       "; expected the liboabench_mrpt_engine.so of an oabench build, or the "
+                       "variable unset");
+    }
+    throw std::runtime_error(message +
+                             " (it is built beside this program: rebuild with `cmake "
+                             "--build` in this build folder)");
   };
   // Never closed: the engines it makes may live until the program ends.
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -59,6 +60,29 @@ TEST(Cli, EpisodeJsonHasTheContractFields) {
   EXPECT_EQ(run.out.find("\"error\""), std::string::npos) << "error only for outcome error";
 }
 
+// MRPT's module (algorithms/mrpt/holonomic_engine.h) where $OABENCH_MRPT_ENGINE says, missing:
+// an MRPT avoider is a bad-input error naming the variable and the file, and the other avoiders
+// do not need the module.
+TEST(Cli, AMissingMrptModuleIsAClearErrorForTheMrptAvoidersOnly) {
+#ifndef OABENCH_HAVE_MRPT
+  GTEST_SKIP() << "built without MRPT (OABENCH_WITH_MRPT=OFF or no libmrpt-nav-dev)";
+#endif
+  const std::string missing = "/nonexistent/liboabench_mrpt_engine.so";
+  ASSERT_EQ(setenv("OABENCH_MRPT_ENGINE", missing.c_str(), 1), 0);
+  const std::string episode = "episode " + Source("scenes/examples/wall.yaml") + " --time-limit 1";
+  for (const std::string avoider : {"mrpt_nd", "mrpt_vff"}) {
+    const CommandRun run = RunOabench(episode + " --avoider " + avoider);
+    EXPECT_EQ(run.exit_code, 2) << run.out;
+    EXPECT_NE(run.out.find("error: OABENCH_MRPT_ENGINE=" + missing +
+                           ": the MRPT avoiders (mrpt_nd, mrpt_vff) run in " + missing +
+                           ", it could not be loaded"),
+              std::string::npos)
+        << run.out;
+  }
+  EXPECT_EQ(RunOabench(episode + " --avoider orm").exit_code, 0);
+  unsetenv("OABENCH_MRPT_ENGINE");
+}
+
 TEST(Cli, EpisodeStopsAtTheTimeLimitAndPrintsLargeSeeds) {
   const CommandRun run = RunOabench("episode " + Source("scenes/examples/wall.yaml") +
                                     " --avoider straight --time-limit 1.1 --seed "
@@ -103,7 +127,8 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
       {"episode /nonexistent.yaml --avoider straight", "/nonexistent.yaml"},
       {"episode " + wall + " --avoider straight --bogus", "got '--bogus'"},
       {"episode " + wall + " --avoider straight --trace /nonexistent/dir/t.csv", "does not exist"},
-      {"frobnicate", "expected a command (list, episode, plan, run, merge, step, replay), got 'frobnicate'"},
+      {"frobnicate",
+       "expected a command (list, episode, plan, run, merge, step, replay), got 'frobnicate'"},
   };
   for (const auto& c : cases) {
     const bool has_trace = c.arguments.find("--trace") != std::string::npos;
