@@ -34,6 +34,16 @@ constexpr double kCoarseMarginRad = 2e-4;
 constexpr int kRegisterWords = 3;
 constexpr double kFastAcosErrorRad = 1e-4;  // above FastAcos's 7e-5 rad
 
+// std::remainder(x, 2 pi) for |x| <= 2 pi (kPi's multiples), without the libm call: x itself on
+// [-pi, pi], else x + 2 pi or x - 2 pi, which is exact there (Sterbenz: pi <= |x| <= 2 pi), as
+// remainder's result always is; so both give the same bits (but for remainder's -0 at x = -2 pi,
+// which compares and computes as +0).
+inline double WrapToPi(double x) {
+  if (x < -kPi) return x + 2.0 * kPi;
+  if (x > kPi) return x - 2.0 * kPi;
+  return x;
+}
+
 }  // namespace
 
 DirectionSolver::DirectionSolver() : DirectionSolver(Options{}) {}
@@ -581,6 +591,17 @@ bool DirectionSolver::RefineCell(int g, const Eigen::Vector3d& v_c, const Eigen:
 }
 
 bool DirectionSolver::ArcOptimum(int g, int circle, const Eigen::Vector3d& r, Candidate* out) {
+  ArcAnswer& answer = arc_answers_[circle];
+  if (arc_answer_epoch_[circle] != arc_epoch_) {
+    arc_answer_epoch_[circle] = arc_epoch_;
+    answer.found = ComputeArcOptimum(g, circle, r, &answer.candidate);
+  }
+  if (answer.found) *out = answer.candidate;
+  return answer.found;
+}
+
+bool DirectionSolver::ComputeArcOptimum(int g, int circle, const Eigen::Vector3d& r,
+                                        Candidate* out) {
   const MotionConstraint& ci = constraints_[circle];
   const Eigen::Vector3d& u = ci.u_o;
   // v(phi) = cos(gamma) u + sin(gamma) (cos(phi) e1 + sin(phi) e2), phi = 0 nearest to r, so
@@ -594,7 +615,7 @@ bool DirectionSolver::ArcOptimum(int g, int circle, const Eigen::Vector3d& r, Ca
   };
   arc_covered_.clear();
   auto push_wrapped = [&](double start, double length, int owner) {
-    start = std::remainder(start, 2.0 * kPi);  // [-pi, pi]
+    start = WrapToPi(start);  // atan2 - acos lies in [-2 pi, pi]
     const double end = start + length;
     if (end <= kPi) {
       arc_covered_.push_back({start, end, owner});
@@ -642,7 +663,7 @@ bool DirectionSolver::ArcOptimum(int g, int circle, const Eigen::Vector3d& r, Ca
     const double center = std::atan2(b, a);
     const double half = std::acos(t);
     for (double root : {center - half, center + half}) {
-      root = std::remainder(root, 2.0 * kPi);
+      root = WrapToPi(root);  // atan2 +- acos lies in [-2 pi, 2 pi]
       if (root > lo && root < hi) arc_roots_.push_back(root);
     }
   };
@@ -696,6 +717,12 @@ bool DirectionSolver::ArcOptimum(int g, int circle, const Eigen::Vector3d& r, Ca
 }
 
 bool DirectionSolver::NearestBoundary(int g, const Eigen::Vector3d& r, Eigen::Vector3d* u_dom) {
+  // A new epoch forgets ArcOptimum's answers of other subspaces and references (at the 2^32nd
+  // call the stamps restart from zero).
+  if (++arc_epoch_ == 0) {
+    std::fill(arc_answer_epoch_.begin(), arc_answer_epoch_.end(), 0u);
+    arc_epoch_ = 1;
+  }
   const double psi_r = std::asin(std::clamp(r.z(), -1.0, 1.0));
   const double theta_r = std::atan2(r.y(), r.x());
   const int k_r =
@@ -961,6 +988,8 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
   if (constraints_.size() < points_R.size()) {
     constraints_.resize(points_R.size());
     cones_.resize(points_R.size());
+    arc_answers_.resize(points_R.size());
+    arc_answer_epoch_.resize(points_R.size(), 0u);
   }
   for (auto& m : members_) m.clear();
   out->target_direction_R = u_t;

@@ -137,8 +137,13 @@ class DirectionSolver {
   bool RefineCell(int subspace, const Eigen::Vector3d& v_c, const Eigen::Vector3d& reference,
                   Candidate* best);
   // Exact nearest point to the reference on one cone circle of G, over the parts of that circle
-  // that lie in no other cone of G and in no S1 of G. Returns false when none is left.
+  // that lie in no other cone of G and in no S1 of G. Returns false when none is left. Within one
+  // NearestBoundary call (one subspace, one reference) each circle's answer is computed once
+  // (ComputeArcOptimum) and then recalled: the fall-backs of nearby cells and the boundary walk
+  // ask for the same circles again.
   bool ArcOptimum(int subspace, int circle, const Eigen::Vector3d& reference, Candidate* out);
+  bool ComputeArcOptimum(int subspace, int circle, const Eigen::Vector3d& reference,
+                         Candidate* out);
   Eigen::Vector3d LeastDepth(int subspace, const Eigen::Vector3d& reference);
   double Depth(int subspace, const Eigen::Vector3d& v, std::span<const int> cones) const;
   Eigen::Vector3d CellDirection(int row, int col) const { return cell_dir_[row * cols_ + col]; }
@@ -182,6 +187,14 @@ class DirectionSolver {
   std::vector<std::pair<double, int>> generators_;
   std::vector<Interval> arc_covered_;
   std::vector<double> arc_roots_;
+  // ArcOptimum's answers in the current NearestBoundary call: valid where arc_epoch_ matches.
+  struct ArcAnswer {
+    bool found = false;
+    Candidate candidate{};
+  };
+  std::vector<ArcAnswer> arc_answers_;
+  std::vector<uint32_t> arc_answer_epoch_;
+  uint32_t arc_epoch_ = 0;
 };
 
 }  // namespace oabench::orm
