@@ -14,6 +14,19 @@ namespace {
 
 using Method = mrpt::nav::CAbstractHolonomicReactiveMethod;
 
+// Each NdOptions field with its CHolonomicND::TOptions field: the one list both directions use
+// (`t.factorWeights` must hold 4 values).
+template <class O, class T, class F>
+void ForEachNdOption(O& o, T& t, F&& pair) {
+  for (int i = 0; i < 4; ++i) pair(o.factor_weights[i], t.factorWeights[i]);
+  pair(o.wide_gap_size_percent, t.WIDE_GAP_SIZE_PERCENT);
+  pair(o.max_sector_dist_for_d2_percent, t.MAX_SECTOR_DIST_FOR_D2_PERCENT);
+  pair(o.risk_evaluation_sectors_percent, t.RISK_EVALUATION_SECTORS_PERCENT);
+  pair(o.risk_evaluation_distance, t.RISK_EVALUATION_DISTANCE);
+  pair(o.too_close_obstacle, t.TOO_CLOSE_OBSTACLE);
+  pair(o.target_slow_approaching_distance, t.TARGET_SLOW_APPROACHING_DISTANCE);
+}
+
 // Runs `method.navigate()` with unit speed and obstacle range; the buffers are kept between
 // calls.
 class Navigation {
@@ -43,15 +56,8 @@ class NdEngine final : public HolonomicEngine {
   explicit NdEngine(const NdOptions& o) {
     // Constructed directly: that gives MRPT's default options (initialize() on an empty config
     // throws), which are then overwritten field by field.
-    auto& t = nd_.options;
-    t.factorWeights = {o.factor_weights[0], o.factor_weights[1], o.factor_weights[2],
-                       o.factor_weights[3]};
-    t.WIDE_GAP_SIZE_PERCENT = o.wide_gap_size_percent;
-    t.MAX_SECTOR_DIST_FOR_D2_PERCENT = o.max_sector_dist_for_d2_percent;
-    t.RISK_EVALUATION_SECTORS_PERCENT = o.risk_evaluation_sectors_percent;
-    t.RISK_EVALUATION_DISTANCE = o.risk_evaluation_distance;
-    t.TOO_CLOSE_OBSTACLE = o.too_close_obstacle;
-    t.TARGET_SLOW_APPROACHING_DISTANCE = o.target_slow_approaching_distance;
+    nd_.options.factorWeights.assign(4, 0.0);
+    ForEachNdOption(o, nd_.options, [](const double& ours, double& library) { library = ours; });
   }
   void Navigate(std::span<const double> obstacles, double target_x, double target_y,
                 EngineAnswer* answer) override {
@@ -95,13 +101,7 @@ NdOptions NdDefaults() {
                            " factor weights, the adapter expects 4");
   }
   NdOptions d;
-  for (int i = 0; i < 4; ++i) d.factor_weights[i] = o.factorWeights[i];
-  d.wide_gap_size_percent = o.WIDE_GAP_SIZE_PERCENT;
-  d.max_sector_dist_for_d2_percent = o.MAX_SECTOR_DIST_FOR_D2_PERCENT;
-  d.risk_evaluation_sectors_percent = o.RISK_EVALUATION_SECTORS_PERCENT;
-  d.risk_evaluation_distance = o.RISK_EVALUATION_DISTANCE;
-  d.too_close_obstacle = o.TOO_CLOSE_OBSTACLE;
-  d.target_slow_approaching_distance = o.TARGET_SLOW_APPROACHING_DISTANCE;
+  ForEachNdOption(d, o, [](double& ours, const double& library) { ours = library; });
   return d;
 }
 

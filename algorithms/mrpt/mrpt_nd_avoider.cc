@@ -13,18 +13,24 @@ struct MrptNdAvoider::Impl {
 
 namespace {
 
+// Each ND parameter with its field of the engine's options: the one list both directions use.
+template <class P, class O, class F>
+void ForEachNdOption(P& p, O& o, F&& pair) {
+  pair(p.factor_free_space, o.factor_weights[0]);
+  pair(p.factor_distance_in_sectors, o.factor_weights[1]);
+  pair(p.factor_closer_to_target, o.factor_weights[2]);
+  pair(p.factor_hysteresis, o.factor_weights[3]);
+  pair(p.wide_gap_size_percent, o.wide_gap_size_percent);
+  pair(p.max_sector_dist_for_d2_percent, o.max_sector_dist_for_d2_percent);
+  pair(p.risk_evaluation_sectors_percent, o.risk_evaluation_sectors_percent);
+  pair(p.risk_evaluation_distance, o.risk_evaluation_distance);
+  pair(p.too_close_obstacle, o.too_close_obstacle);
+  pair(p.target_slow_approaching_distance, o.target_slow_approaching_distance);
+}
+
 mrpt_adapter::NdOptions OptionsOf(const MrptNdAvoider::Parameters& p) {
   mrpt_adapter::NdOptions o;
-  o.factor_weights[0] = p.factor_free_space;
-  o.factor_weights[1] = p.factor_distance_in_sectors;
-  o.factor_weights[2] = p.factor_closer_to_target;
-  o.factor_weights[3] = p.factor_hysteresis;
-  o.wide_gap_size_percent = p.wide_gap_size_percent;
-  o.max_sector_dist_for_d2_percent = p.max_sector_dist_for_d2_percent;
-  o.risk_evaluation_sectors_percent = p.risk_evaluation_sectors_percent;
-  o.risk_evaluation_distance = p.risk_evaluation_distance;
-  o.too_close_obstacle = p.too_close_obstacle;
-  o.target_slow_approaching_distance = p.target_slow_approaching_distance;
+  ForEachNdOption(p, o, [](const double& ours, double& engine) { engine = ours; });
   return o;
 }
 
@@ -62,16 +68,7 @@ void MrptNdAvoider::Parameters::Validate() const { CheckParameterRanges(*this, "
 MrptNdAvoider::Parameters MrptNdAvoider::LibraryDefaults() {
   const mrpt_adapter::NdOptions o = mrpt_adapter::LoadEngineModule().nd_defaults();
   Parameters p;
-  p.factor_free_space = o.factor_weights[0];
-  p.factor_distance_in_sectors = o.factor_weights[1];
-  p.factor_closer_to_target = o.factor_weights[2];
-  p.factor_hysteresis = o.factor_weights[3];
-  p.wide_gap_size_percent = o.wide_gap_size_percent;
-  p.max_sector_dist_for_d2_percent = o.max_sector_dist_for_d2_percent;
-  p.risk_evaluation_sectors_percent = o.risk_evaluation_sectors_percent;
-  p.risk_evaluation_distance = o.risk_evaluation_distance;
-  p.too_close_obstacle = o.too_close_obstacle;
-  p.target_slow_approaching_distance = o.target_slow_approaching_distance;
+  ForEachNdOption(p, o, [](double& ours, const double& engine) { ours = engine; });
   return p;
 }
 
