@@ -8,8 +8,10 @@ function(oabench_test_program name folder)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE OABENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # The headers nearly every test file parses, parsed once for all test programs (the first one
-  # compiles them): about a third of a test file's compile time went to them. Each file still
-  # includes what it uses. The programs share the definitions above, as reuse requires.
+  # compiles them): the test files' compile time fell by a fifth in Release and by two fifths in
+  # the sanitized build (2026-12-17). Each file still includes what it uses. Reuse needs the same
+  # definitions: experiments_test's extra OABENCH_BINARY appears in no precompiled header, and
+  # -Winvalid-pch would report a compiler refusing the header.
   if(NOT TARGET algorithms_test OR name STREQUAL "algorithms_test")
     target_precompile_headers(${name} PRIVATE
       <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <cmath> <filesystem> <random> <string> <vector>)
