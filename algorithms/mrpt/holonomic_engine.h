@@ -60,8 +60,9 @@ struct EngineModule {
   VffOptions (*vff_defaults)() = nullptr;
 };
 
-// The module, loaded once (thread-safe) from the path the build compiled in; throws
-// std::runtime_error naming that path when it cannot be loaded.
+// The module, loaded once (thread-safe) from the path the build compiled in, or from
+// $OABENCH_MRPT_ENGINE when set. When it cannot be loaded: an InputError naming the variable and
+// the file (from the variable), else std::runtime_error naming the file.
 const EngineModule& LoadEngineModule();
 
 inline std::unique_ptr<HolonomicEngine> MakeNdEngine(const NdOptions& options) {

@@ -592,8 +592,8 @@ bool DirectionSolver::RefineCell(int g, const Eigen::Vector3d& v_c, const Eigen:
 
 bool DirectionSolver::ArcOptimum(int g, int circle, const Eigen::Vector3d& r, Candidate* out) {
   ArcAnswer& answer = arc_answers_[circle];
-  if (arc_answer_epoch_[circle] != arc_epoch_) {
-    arc_answer_epoch_[circle] = arc_epoch_;
+  if (answer.epoch != arc_epoch_) {
+    answer.epoch = arc_epoch_;
     answer.found = ComputeArcOptimum(g, circle, r, &answer.candidate);
   }
   if (answer.found) *out = answer.candidate;
@@ -720,7 +720,7 @@ bool DirectionSolver::NearestBoundary(int g, const Eigen::Vector3d& r, Eigen::Ve
   // A new epoch forgets ArcOptimum's answers of other subspaces and references (at the 2^32nd
   // call the stamps restart from zero).
   if (++arc_epoch_ == 0) {
-    std::fill(arc_answer_epoch_.begin(), arc_answer_epoch_.end(), 0u);
+    for (ArcAnswer& answer : arc_answers_) answer.epoch = 0;
     arc_epoch_ = 1;
   }
   const double psi_r = std::asin(std::clamp(r.z(), -1.0, 1.0));
@@ -989,7 +989,6 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
     constraints_.resize(points_R.size());
     cones_.resize(points_R.size());
     arc_answers_.resize(points_R.size());
-    arc_answer_epoch_.resize(points_R.size(), 0u);
   }
   for (auto& m : members_) m.clear();
   out->target_direction_R = u_t;

@@ -187,13 +187,13 @@ class DirectionSolver {
   std::vector<std::pair<double, int>> generators_;
   std::vector<Interval> arc_covered_;
   std::vector<double> arc_roots_;
-  // ArcOptimum's answers in the current NearestBoundary call: valid where arc_epoch_ matches.
+  // ArcOptimum's answers per circle, valid in the NearestBoundary call whose arc_epoch_ they hold.
   struct ArcAnswer {
+    uint32_t epoch = 0;
     bool found = false;
     Candidate candidate{};
   };
   std::vector<ArcAnswer> arc_answers_;
-  std::vector<uint32_t> arc_answer_epoch_;
   uint32_t arc_epoch_ = 0;
 };
 
