@@ -1,6 +1,11 @@
 // The range sensor's full scan (the thesis' 3 deg sphere, 7320 rays) on a seeded scene of 200
 // random boxes, spheres and cylinders in a 20 m cube around the robot, against the same rays cast
 // one by one with plain btCollisionWorld::rayTest. Counter "rays" is rays per second.
+// BM_RangeSensorScanClosedScene: the scan in issue 6's closed generated scenes (thin slabs for
+// floor, ceiling and walls; leaning trunks, boxes, pillars) from 16 seeded poses in turn, with
+// each solid culled by its bounding sphere alone (max_balls 1) and by the default cover
+// (RayCulling): the ranges are the same bits either way, only the time differs.
+//   build/benchmarks/range_sensor_bench --benchmark_filter=ClosedScene
 #include <benchmark/benchmark.h>
 #include <btBulletCollisionCommon.h>
 
@@ -9,10 +14,12 @@
 #include <random>
 #include <vector>
 
+#include "benchmarks/closed_scenes.h"
 #include "environments/bullet_world.h"
 #include "environments/random_draws.h"
 #include "environments/range_sensor.h"
 #include "environments/scene.h"
+#include "environments/scene_source.h"
 
 namespace oabench {
 namespace {
@@ -131,6 +138,40 @@ void BM_RangeSensorScanInMeshRoom(benchmark::State& state) {
   state.counters["hits_per_scan"] = static_cast<double>(points_R.size());
 }
 BENCHMARK(BM_RangeSensorScanInMeshRoom)->Unit(benchmark::kMicrosecond);
+
+// Argument 0: the scene (bench::kClosedScenes, seed 0); argument 1: RayCulling::max_balls.
+void BM_RangeSensorScanClosedScene(benchmark::State& state) {
+  const bench::ClosedScene& closed = bench::kClosedScenes.at(state.range(0));
+  const Scene scene = BuildScene(ParseSceneSource(bench::ClosedSceneSource(closed, 0)));
+  BulletWorld world(scene);
+  RayCulling culling;
+  culling.max_balls = static_cast<int>(state.range(1));
+  RangeSensor sensor(world, SensorSpec{}, culling);
+  std::mt19937_64 rng(1);
+  std::vector<Eigen::Vector3d> positions_W;
+  std::vector<Eigen::Matrix3d> rotations_WR;
+  const Eigen::Vector3d lo = scene.bounds_W.min(), hi = scene.bounds_W.max();
+  for (int pose = 0; pose < 16; ++pose) {
+    positions_W.push_back(DrawLastFirst<3>([&](int i) { return Uniform(rng, lo[i], hi[i]); }));
+    rotations_WR.push_back(
+        Eigen::AngleAxisd(Uniform(rng, -3.0, 3.0), Eigen::Vector3d::UnitZ()).toRotationMatrix());
+  }
+  std::vector<Eigen::Vector3d> points_R;
+  size_t pose = 0;
+  for (auto _ : state) {
+    sensor.Scan(positions_W[pose], rotations_WR[pose], rng, &points_R);
+    benchmark::DoNotOptimize(points_R.data());
+    pose = (pose + 1) % positions_W.size();
+  }
+  state.SetLabel(std::string(closed.generator) +
+                 (culling.max_balls == 1 ? " bounding sphere" : ""));
+  const double rays = static_cast<double>(sensor.ray_directions_R().size());
+  state.counters["rays"] = benchmark::Counter(rays * static_cast<double>(state.iterations()),
+                                              benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RangeSensorScanClosedScene)
+    ->ArgsProduct({{0, 1, 2}, {1, RayCulling{}.max_balls}})
+    ->Unit(benchmark::kMicrosecond);
 
 // Baseline: every ray through btCollisionWorld::rayTest with a closest-hit callback.
 void BM_PlainBulletRayTest(benchmark::State& state) {

@@ -24,6 +24,12 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kAngleSlack_rad = 1e-6;
 // Tolerance of the field-of-view and grid-index comparisons against rounding of the step.
 constexpr double kGridSlack = 1e-9;
+// The cost of culling by one ball (ForEachRayNear), in units of one ray-solid test: a set-up
+// (square roots and trigonometry) and a term per grid row the ball spans (one acos and the row's
+// index arithmetic). Measured on the closed-scene benchmark (range_sensor_bench), where from 20
+// and 5 to 160 and 20 they gave the same times.
+constexpr double kBallCost = 80.0;
+constexpr double kRowCost = 10.0;
 
 std::string Number(double value) {
   char text[32];
@@ -61,10 +67,10 @@ inline double RaySphere(const Eigen::Vector3d& d, const Eigen::Vector3d& c, doub
   return outside / (b + std::sqrt(discriminant));
 }
 
-// Clips [t_near, t_far] to the slab |o + t u| <= h of one axis; false when it becomes empty.
-inline bool ClipSlab(double o, double u, double h, double* t_near, double* t_far) {
+// Clips [t_near, t_far] to the slab |o + t u| <= h of one axis, inverse = 1 / u; false when it
+// becomes empty.
+inline bool ClipSlab(double o, double u, double inverse, double h, double* t_near, double* t_far) {
   if (u == 0.0) return std::abs(o) <= h;
-  const double inverse = 1.0 / u;
   double t0 = (-h - o) * inverse;
   double t1 = (h - o) * inverse;
   if (t0 > t1) std::swap(t0, t1);
@@ -73,7 +79,23 @@ inline bool ClipSlab(double o, double u, double h, double* t_near, double* t_far
   return *t_near <= *t_far;
 }
 
-// Entry distance into the box |x| <= h (body frame) along o + t u, o outside; +inf on a miss.
+inline bool ClipSlab(double o, double u, double h, double* t_near, double* t_far) {
+  if (u == 0.0) return std::abs(o) <= h;
+  return ClipSlab(o, u, 1.0 / u, h, t_near, t_far);
+}
+
+// Entry distance into the box |x| <= h (body frame) along o + t u, o outside, `inverse` the
+// componentwise 1 / u; +inf on a miss.
+inline double RayBox(const Eigen::Vector3d& o, const Eigen::Vector3d& u,
+                     const Eigen::Vector3d& inverse, const Eigen::Vector3d& h) {
+  double t_near = 0.0, t_far = kInfinity;
+  if (!ClipSlab(o.x(), u.x(), inverse.x(), h.x(), &t_near, &t_far)) return kInfinity;
+  if (!ClipSlab(o.y(), u.y(), inverse.y(), h.y(), &t_near, &t_far)) return kInfinity;
+  if (!ClipSlab(o.z(), u.z(), inverse.z(), h.z(), &t_near, &t_far)) return kInfinity;
+  return t_near;
+}
+
+// The same without the inverse at hand (computed per axis only where the ray gets that far).
 inline double RayBox(const Eigen::Vector3d& o, const Eigen::Vector3d& u, const Eigen::Vector3d& h) {
   double t_near = 0.0, t_far = kInfinity;
   if (!ClipSlab(o.x(), u.x(), h.x(), &t_near, &t_far)) return kInfinity;
@@ -178,9 +200,14 @@ void ValidateSensorGrid(const SensorSpec& spec) {
   MakeSensorGrid(spec);
 }
 
-RangeSensor::RangeSensor(const BulletWorld& world, const SensorSpec& spec)
-    : world_(world), spec_(spec) {
+RangeSensor::RangeSensor(const BulletWorld& world, const SensorSpec& spec,
+                         const RayCulling& culling)
+    : world_(world), spec_(spec), culling_(culling) {
   ValidateSensorSpec(spec_);
+  if (culling_.max_balls < 1) {
+    throw std::invalid_argument("RangeSensor: culling needs max_balls >= 1, got " +
+                                std::to_string(culling_.max_balls));
+  }
   step_rad_ = spec_.resolution_deg * kPi / 180.0;
   full_azimuths_ = static_cast<int>(std::lround(360.0 / spec_.resolution_deg));
   SensorGrid grid = MakeSensorGrid(spec_);
@@ -202,6 +229,7 @@ RangeSensor::RangeSensor(const BulletWorld& world, const SensorSpec& spec)
     }
   }
   ranges_m_.assign(rays_R_.size(), kInfinity);
+  ray_stamp_.assign(rays_R_.size(), 0);
 }
 
 RangeSensor::~RangeSensor() = default;
@@ -259,6 +287,91 @@ void RangeSensor::ForEachRayNear(const Eigen::Vector3d& c, double radius_m, Fn&&
   }
 }
 
+template <typename Fn>
+void RangeSensor::ForEachRayNearSolid(const Solid& solid, Fn&& fn) {
+  const Sphere* balls = balls_.data() + solid.first_ball;
+  if (solid.ball_count == 1) {
+    ForEachRayNear(balls[0].center_R, balls[0].radius_m, fn);
+    return;
+  }
+  if (++stamp_ == 0) {  // the 2^32nd solid: restart the stamps
+    std::fill(ray_stamp_.begin(), ray_stamp_.end(), 0);
+    stamp_ = 1;
+  }
+  for (int b = 0; b < solid.ball_count; ++b) {
+    ForEachRayNear(balls[b].center_R, balls[b].radius_m, [&](int k) {
+      if (ray_stamp_[k] == stamp_) return;
+      ray_stamp_[k] = stamp_;
+      fn(k);
+    });
+  }
+}
+
+void RangeSensor::CoverSolid(const Eigen::Vector3d& center_R, bool cylinder, Solid* solid) {
+  auto radius_of = [&](const Eigen::Vector3d& half) {
+    return cylinder ? std::hypot(half.x(), half.z()) : half.norm();
+  };
+  const double ray_count = static_cast<double>(rays_R_.size());
+  // The time ForEachRayNear takes for a piece's ball, in ray tests: a set-up, a row of the grid
+  // per elevation it spans, and a test per ray in its cone (a cap of the sphere of directions;
+  // every ray from inside the ball).
+  auto cost = [&](const Piece& piece) {
+    const double radius_m = radius_of(piece.half_m);
+    const double distance_m = (piece.center_B - solid->origin_B).norm();
+    if (distance_m - radius_m >= spec_.range_m) return 0.0;
+    if (distance_m <= radius_m) return kBallCost + ray_count;
+    const double alpha = std::asin(radius_m / distance_m);
+    const double rows = std::min<double>(elevation_count_, 2.0 * alpha / step_rad_ + 1.0);
+    return kBallCost + kRowCost * rows + ray_count * 0.5 * (1.0 - std::cos(alpha));
+  };
+  // Halves a piece across its longest axis (a cylinder's: z, the radius bounds the rest).
+  auto halve = [&](Piece* piece, Piece* other) {
+    int axis = 2;
+    if (!cylinder) piece->half_m.maxCoeff(&axis);
+    piece->half_m[axis] *= 0.5;
+    *other = *piece;
+    piece->center_B[axis] -= piece->half_m[axis];
+    other->center_B[axis] += other->half_m[axis];
+    piece->cost = cost(*piece);
+    other->cost = cost(*other);
+  };
+  // What halving a piece saves (negative: it costs more than it saves).
+  auto saving = [&](const Piece& piece) {
+    Piece a = piece, b;
+    halve(&a, &b);
+    return piece.cost - a.cost - b.cost;
+  };
+  // Greedy: halve the piece whose halving saves most, while that saves anything and the budget
+  // lasts.
+  pieces_.clear();
+  Piece whole{Eigen::Vector3d::Zero(), solid->half_size_m, 0.0, 0.0};
+  whole.cost = cost(whole);
+  whole.saving = saving(whole);
+  pieces_.push_back(whole);
+  while (static_cast<int>(pieces_.size()) < culling_.max_balls) {
+    size_t best = 0;
+    for (size_t i = 1; i < pieces_.size(); ++i) {
+      if (pieces_[i].saving > pieces_[best].saving) best = i;
+    }
+    if (!(pieces_[best].saving > 0.0)) break;
+    Piece other;
+    halve(&pieces_[best], &other);
+    pieces_[best].saving = saving(pieces_[best]);
+    other.saving = saving(other);
+    pieces_.push_back(other);
+  }
+  solid->first_ball = static_cast<int>(balls_.size());
+  solid->ball_count = static_cast<int>(pieces_.size());
+  if (pieces_.size() == 1) {
+    balls_.push_back({center_R, radius_of(solid->half_size_m)});
+    return;
+  }
+  for (const Piece& piece : pieces_) {
+    balls_.push_back(
+        {center_R + solid->R_BR.transpose() * piece.center_B, radius_of(piece.half_m)});
+  }
+}
+
 void RangeSensor::GatherShape(const btCollisionObject* object, const btCollisionShape* shape,
                               const Eigen::Isometry3d& X_WS, const Eigen::Vector3d& position_W,
                               const Eigen::Matrix3d& R_RW) {
@@ -277,7 +390,11 @@ void RangeSensor::GatherShape(const btCollisionObject* object, const btCollision
       const Eigen::Vector3d half =
           ToEigen(static_cast<const btBoxShape*>(shape)->getHalfExtentsWithMargin());
       if ((origin_S.array().abs() <= half.array()).all()) return;  // robot inside
-      boxes_.push_back({R_SR, origin_S, half, center_R, half.norm()});
+      // Unrotated boxes (walls, floors, pillars) share one R_BR, so their rays' directions and
+      // inverses are computed once per scan.
+      const bool unrotated = X_WS.linear() == Eigen::Matrix3d::Identity();
+      boxes_.push_back({R_SR, origin_S, half, unrotated});
+      CoverSolid(center_R, false, &boxes_.back());
       return;
     }
     case CYLINDER_SHAPE_PROXYTYPE: {
@@ -287,7 +404,8 @@ void RangeSensor::GatherShape(const btCollisionObject* object, const btCollision
       const Eigen::Vector3d half = ToEigen(cylinder->getHalfExtentsWithMargin());
       if (std::hypot(origin_S.x(), origin_S.y()) <= half.x() && std::abs(origin_S.z()) <= half.z())
         return;  // robot inside
-      cylinders_.push_back({R_SR, origin_S, half, center_R, std::hypot(half.x(), half.z())});
+      cylinders_.push_back({R_SR, origin_S, half, false});
+      CoverSolid(center_R, true, &cylinders_.back());
       return;
     }
     case TRIANGLE_MESH_SHAPE_PROXYTYPE: {
@@ -322,6 +440,7 @@ void RangeSensor::Gather(const Eigen::Vector3d& position_W, const Eigen::Matrix3
   cylinders_.clear();
   meshes_.clear();
   bullet_shapes_.clear();
+  balls_.clear();
   const Eigen::Matrix3d R_RW = R_WR.transpose();
   const btCollisionObjectArray& objects = world_.world().getCollisionObjectArray();
   for (int i = 0; i < objects.size(); ++i) {
@@ -348,13 +467,32 @@ void RangeSensor::Scan(const Eigen::Vector3d& position_W, const Eigen::Matrix3d&
       ranges[k] = std::min(ranges[k], RaySphere(rays[k], s.center_R, s.radius_m));
     });
   }
+  // The unrotated boxes' R_BR, applied to every ray once: the same products (so the same bits) as
+  // per box and ray.
+  const auto unrotated =
+      std::find_if(boxes_.begin(), boxes_.end(), [](const Solid& b) { return b.unrotated; });
+  if (unrotated != boxes_.end()) {
+    rays_B_.resize(rays_R_.size());
+    inverse_rays_B_.resize(rays_R_.size());
+    for (size_t k = 0; k < rays_R_.size(); ++k) {
+      rays_B_[k] = unrotated->R_BR * rays[k];
+      inverse_rays_B_[k] = rays_B_[k].cwiseInverse();
+    }
+  }
   for (const Solid& b : boxes_) {
-    ForEachRayNear(b.center_R, b.bound_radius_m, [&](int k) {
-      ranges[k] = std::min(ranges[k], RayBox(b.origin_B, b.R_BR * rays[k], b.half_size_m));
-    });
+    if (b.unrotated) {
+      ForEachRayNearSolid(b, [&](int k) {
+        ranges[k] =
+            std::min(ranges[k], RayBox(b.origin_B, rays_B_[k], inverse_rays_B_[k], b.half_size_m));
+      });
+    } else {
+      ForEachRayNearSolid(b, [&](int k) {
+        ranges[k] = std::min(ranges[k], RayBox(b.origin_B, b.R_BR * rays[k], b.half_size_m));
+      });
+    }
   }
   for (const Solid& c : cylinders_) {
-    ForEachRayNear(c.center_R, c.bound_radius_m, [&](int k) {
+    ForEachRayNearSolid(c, [&](int k) {
       ranges[k] = std::min(ranges[k], RayCylinder(c.origin_B, c.R_BR * rays[k], c.half_size_m.x(),
                                                   c.half_size_m.z()));
     });

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -24,6 +25,18 @@ void ValidateSensorSpec(const SensorSpec& spec);
 // one ray ...") when the fields of view keep no ray of the grid RangeSensor would build.
 void ValidateSensorGrid(const SensorSpec& spec);
 
+// How rays are culled for a box or cylinder: by the cones of balls that cover it. One ball (its
+// bounding sphere) is loose for long shapes: a 3.6 m tree trunk's sphere holds the robot whenever
+// the robot is within 1.8 m of its middle, and then every ray is tested against it. So a solid is
+// halved across its longest axis (a cylinder: along its axis), piece by piece, where the estimated
+// time of culling by the two halves' balls and testing the rays in their cones is less than by
+// the piece's ball, up to `max_balls` balls. A ray in several of a solid's cones is still tested
+// once (a per-ray stamp), against the whole solid, so the ranges are the same bits whatever the
+// cover; only the time changes. max_balls = 1 is the bounding sphere alone.
+struct RayCulling {
+  int max_balls = 16;
+};
+
 // A robot-centred 3D range sensor, simulated by Bullet ray casting. Its rays lie on a fixed grid
 // in the robot frame: azimuth theta = pi - i*step for i in [0, round(360/step)) (the ORM's sector
 // rows) and elevation psi = pi/2 - j*step for j in [0, round(180/step)], direction
@@ -39,17 +52,17 @@ void ValidateSensorGrid(const SensorSpec& spec);
 // ray-triangle test (what btCollisionWorld::rayTestSingle runs for them, without its per-call
 // set-up); any other shape goes through btCollisionWorld::rayTestSingle itself. Because all rays
 // share the robot as their origin, an object is only tested against the rays inside the cone of its
-// bounding sphere, found row by row on the grid. Ranges equal plain btCollisionWorld::rayTest where
-// Bullet is exact (meshes, and boxes given as triangles: to 1e-6 m but for rays grazing an edge
-// within Bullet's triangle edge tolerance); Bullet's own convex cast (btSubsimplexConvexCast) stops
-// up to ~3e-4 m short of spheres and cylinders and at times hits a box face's plane outside the
-// face, where this sensor gives the exact surface. Rays that start inside a convex obstacle see
-// nothing of it, as in Bullet.
+// bounding sphere (a box's or cylinder's: the cones of its cover, RayCulling), found row by row on
+// the grid. Ranges equal plain btCollisionWorld::rayTest where Bullet is exact (meshes, and boxes
+// given as triangles: to 1e-6 m but for rays grazing an edge within Bullet's triangle edge
+// tolerance); Bullet's own convex cast (btSubsimplexConvexCast) stops up to ~3e-4 m short of
+// spheres and cylinders and at times hits a box face's plane outside the face, where this sensor
+// gives the exact surface. Rays that start inside a convex obstacle see nothing of it, as in Bullet.
 class RangeSensor {
  public:
   // Throws InputError for a spec out of range (see ValidateSensorSpec) or whose fields of view
-  // hold no ray of the grid.
-  RangeSensor(const BulletWorld& world, const SensorSpec& spec);
+  // hold no ray of the grid; std::invalid_argument for culling with max_balls < 1.
+  RangeSensor(const BulletWorld& world, const SensorSpec& spec, const RayCulling& culling = {});
   ~RangeSensor();
   RangeSensor(const RangeSensor&) = delete;
   RangeSensor& operator=(const RangeSensor&) = delete;
@@ -91,8 +104,9 @@ class RangeSensor {
     Eigen::Matrix3d R_BR;
     Eigen::Vector3d origin_B;     // the robot position in the body frame
     Eigen::Vector3d half_size_m;  // box: half extents; cylinder: (radius, radius, half height)
-    Eigen::Vector3d center_R;     // bounding sphere
-    double bound_radius_m;
+    bool unrotated = false;       // a box whose pose has exactly the identity rotation
+    int first_ball = 0;           // its cover: balls_[first_ball, first_ball + ball_count)
+    int ball_count = 0;
   };
   // A Bullet triangle mesh, cast through its own BVH and ray-triangle test.
   struct Mesh {
@@ -115,12 +129,19 @@ class RangeSensor {
   void GatherShape(const btCollisionObject* object, const btCollisionShape* shape,
                    const Eigen::Isometry3d& X_WS, const Eigen::Vector3d& position_W,
                    const Eigen::Matrix3d& R_RW);
+  // Appends to balls_ the cover of `solid` (see RayCulling), whose body origin is at center_R.
+  // A cylinder's pieces are halved along z only (its radius bounds them all).
+  void CoverSolid(const Eigen::Vector3d& center_R, bool cylinder, Solid* solid);
   // Calls fn(k) for every ray k that may meet the ball (center_R, radius_m).
   template <typename Fn>
   void ForEachRayNear(const Eigen::Vector3d& center_R, double radius_m, Fn&& fn) const;
+  // Calls fn(k) once for every ray k that may meet `solid` (in the cone of one of its balls).
+  template <typename Fn>
+  void ForEachRayNearSolid(const Solid& solid, Fn&& fn);
 
   const BulletWorld& world_;
   SensorSpec spec_;
+  RayCulling culling_;
   double step_rad_ = 0.0;
   int full_azimuths_ = 0;        // round(360 / step)
   std::vector<int> azimuth_of_;  // full azimuth index -> kept index, or -1
@@ -136,6 +157,20 @@ class RangeSensor {
   std::vector<Mesh> meshes_;
   std::vector<BulletShape> bullet_shapes_;
   std::vector<double> ranges_m_;
+  std::vector<Sphere> balls_;  // the covers of boxes_ and cylinders_
+  // Per ray, the unrotated boxes' body-frame direction and its componentwise inverse.
+  std::vector<Eigen::Vector3d> rays_B_, inverse_rays_B_;
+  // A piece of a solid being covered: centre and half extents, body frame.
+  struct Piece {
+    Eigen::Vector3d center_B;
+    Eigen::Vector3d half_m;
+    double cost;    // of culling by its ball, in ray tests
+    double saving;  // what halving it would save
+  };
+  std::vector<Piece> pieces_;
+  // ray_stamp_[k] == stamp_ when ray k was tested against the current solid already.
+  std::vector<std::uint32_t> ray_stamp_;
+  std::uint32_t stamp_ = 0;
 };
 
 }  // namespace oabench

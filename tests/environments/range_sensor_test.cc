@@ -9,12 +9,14 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "algorithms/input_error.h"
 #include "environments/bullet_world.h"
 #include "environments/random_draws.h"
 #include "environments/scene.h"
+#include "environments/scene_source.h"
 
 namespace oabench {
 namespace {
@@ -439,6 +441,15 @@ TEST(RangeSensorTest, FastPathEqualsBulletTriangleRayTestOnBoxesAndMeshes) {
       return !std::holds_alternative<BoxShape>(o.shape) &&
              !std::holds_alternative<MeshShape>(o.shape);
     });
+    // Every other box unrotated (those take the sensor's shared-direction path), unless that
+    // would put the robot inside it (the reference's triangles would be seen from inside).
+    for (size_t i = 0; i < scene.obstacles.size(); i += 2) {
+      Obstacle& o = scene.obstacles[i];
+      const auto* box = std::get_if<BoxShape>(&o.shape);
+      if (box && (o.X_WB.translation().cwiseAbs() - 0.5 * box->size_m).maxCoeff() > 0.0) {
+        o.X_WB.linear().setIdentity();
+      }
+    }
     Scene reference = scene;
     for (Obstacle& o : reference.obstacles) {
       if (const auto* box = std::get_if<BoxShape>(&o.shape)) o.shape = BoxMesh(box->size_m);
@@ -594,6 +605,49 @@ TEST(RangeSensorTest, OtherBulletShapesGoThroughBulletItself) {
   EXPECT_GT(hits, 500);
   world.world().removeCollisionObject(&capsule_object);
   world.world().removeCollisionObject(&cylinder_object);
+}
+
+// The culling cover (RayCulling) only decides which rays are tested against which solid, so any
+// cover gives the same ranges, bit for bit, as the bounding sphere alone (max_balls = 1): here in
+// the closed generated scenes (floor, ceiling and walls as thin slabs, leaning tree trunks 3.6 m
+// long, boxes, pillars), from random poses inside them, some of them a few centimetres from a
+// wall, and with the default cover and a much finer one.
+TEST(RangeSensorTest, CullingCoversGiveTheSameRangesAsTheBoundingSphere) {
+  const RayCulling bounding_sphere{1};
+  const RayCulling fine{200};
+  int hits = 0;
+  for (const char* source :
+       {"gen:forest:seed=1:length=7,width=5,height=3", "gen:room:seed=2:length=7,width=5,boxes=10",
+        "gen:pillar_maze:seed=3:rows=3,columns=3,cell=1.8"}) {
+    const Scene scene = BuildScene(ParseSceneSource(source));
+    BulletWorld world(scene);
+    RangeSensor reference(world, SensorSpec{}, bounding_sphere);
+    RangeSensor culled(world, SensorSpec{});
+    RangeSensor finely_culled(world, SensorSpec{}, fine);
+    std::mt19937_64 rng(7);
+    std::vector<Eigen::Vector3d> points_R;
+    const Eigen::Vector3d lo = scene.bounds_W.min(), hi = scene.bounds_W.max();
+    for (int pose = 0; pose < 30; ++pose) {
+      Eigen::Vector3d p_W = DrawLastFirst<3>([&](int i) { return Uniform(rng, lo[i], hi[i]); });
+      if (pose % 3 == 0) p_W.z() = lo.z() + 0.03;  // just above the floor
+      if (pose % 5 == 0) p_W.y() = hi.y() - 0.03;  // just beside a side wall
+      const Eigen::Matrix3d R_WR = RandomRotation(rng);
+      reference.Scan(p_W, R_WR, rng, &points_R);
+      culled.Scan(p_W, R_WR, rng, &points_R);
+      finely_culled.Scan(p_W, R_WR, rng, &points_R);
+      hits += static_cast<int>(points_R.size());
+      ASSERT_EQ(culled.last_ranges_m(), reference.last_ranges_m()) << source << " pose " << pose;
+      ASSERT_EQ(finely_culled.last_ranges_m(), reference.last_ranges_m())
+          << source << " pose " << pose;
+    }
+  }
+  EXPECT_GT(hits, 3 * 30 * 7000);  // closed scenes: nearly every ray hits
+}
+
+TEST(RangeSensorTest, RejectsACullingWithoutBalls) {
+  Scene scene;
+  BulletWorld world(scene);
+  EXPECT_THROW(RangeSensor(world, SensorSpec{}, RayCulling{0}), std::invalid_argument);
 }
 
 TEST(RangeSensorTest, PointsAreInTheRobotFrame) {
