@@ -10,6 +10,7 @@
 
 #include "algorithms/orm/direction_fast_math.h"
 #include "algorithms/orm/sphere_geometry.h"
+#include "algorithms/orm/stable_sort_by_key.h"
 
 namespace oabench::orm {
 
@@ -144,7 +145,12 @@ namespace {
     return;
   }
   row[wl] |= ml;
-  for (int w = wl + 1; w < wh; ++w) row[w] = ~uint64_t{0};
+  // Grids of up to 192 columns have at most one whole word between wl and wh; written apart, it
+  // is a store, where the loop alone became a call to memset.
+  if (wl + 1 < wh) {
+    row[wl + 1] = ~uint64_t{0};
+    for (int w = wl + 2; w < wh; ++w) row[w] = ~uint64_t{0};
+  }
   row[wh] |= mh;
 }
 
@@ -271,6 +277,9 @@ void DirectionSolver::Rasterise(int g) {
     // that column range is covered already gains nothing from this cone and is skipped (exact:
     // the covered cells are the same as without the skip).
     bool use_mask = skip;
+    // Grids of up to kRegisterWords words per row (192 columns: 2 deg and coarser) test a row
+    // with the mask in registers; the rows are padded so that reading them whole is safe.
+    const bool in_registers = words <= kRegisterWords;
     if (use_mask) {
       const double s = c.sin_gamma * inv_cos_psi_o;
       if (c.gamma_rad < kPi / 2 && s < 1.0) {
@@ -279,7 +288,13 @@ void DirectionSolver::Rasterise(int g) {
             (kPi / 2 - FastAcos(s) + kFastAcosErrorRad + kCoarseMarginRad) * inv_col_step;
         int k_lo = ioffset - static_cast<int>(offset - (t_axis - half));
         int k_hi = static_cast<int>(t_axis + half + offset) - ioffset;
-        std::fill(mask, mask + words, uint64_t{0});
+        // A fixed-length clear where the row fits the registers (a call to memset per cone was
+        // 2.5% of a closed-scene episode).
+        if (in_registers) {
+          mask[0] = mask[1] = mask[2] = 0;
+        } else {
+          std::fill(mask, mask + words, uint64_t{0});
+        }
         // A cone narrower than a column that holds no column centre (k_hi < k_lo) covers no
         // cell: the empty mask makes every row "covered already" (found by the orm_step fuzz
         // target).
@@ -288,31 +303,35 @@ void DirectionSolver::Rasterise(int g) {
         for (int w = 0; w < words; ++w) mask[w] = valid_[w];
       }
     }
-    // Grids of up to kRegisterWords words per row (192 columns: 2 deg and coarser) test a row
-    // with the mask in registers; the rows are padded so that reading them whole is safe.
-    const bool in_registers = words <= kRegisterWords;
     const uint64_t m0 = mask[0];
     const uint64_t m1 = words > 1 ? mask[1] : 0;
     const uint64_t m2 = words > 2 ? mask[2] : 0;
-    for (int j = j_lo; j <= j_hi; ++j) {
-      uint64_t* row = bits + j * words;
-      if (use_mask) {
-        uint64_t missing = 0;
-        if (in_registers) {
-          missing = (m0 & ~row[0]) | (m1 & ~row[1]) | (m2 & ~row[2]);
-        } else {
-          for (int w = 0; w < words; ++w) missing |= mask[w] & ~row[w];
-        }
-        if (missing == 0) continue;
-      }
+    auto cover_row = [&](int j) __attribute__((always_inline)) {
       const double ratio = a * row_inv_cos_[j] - b * row_tan_[j];
-      if (ratio >= 1.0) continue;
+      if (ratio >= 1.0) return;
       // The half-width in columns (ratios below -1 give pi).
       const double w = FastAcos(ratio) * inv_col_step;
       // k_lo = ceil(t_axis - w), k_hi = floor(t_axis + w); both arguments exceed -cols_.
       const int k_lo = ioffset - static_cast<int>(offset - (t_axis - w));
       const int k_hi = static_cast<int>(t_axis + w + offset) - ioffset;
-      if (k_hi >= k_lo) SetWrappedColumns(row, k_lo, k_hi, cols, valid_.data(), words);
+      if (k_hi >= k_lo) SetWrappedColumns(bits + j * words, k_lo, k_hi, cols, valid_.data(), words);
+    };
+    // One loop per mode, so that the common one (the row skip, mask in registers) tests a row
+    // with three ANDs and nothing else.
+    if (use_mask && in_registers) {
+      for (int j = j_lo; j <= j_hi; ++j) {
+        const uint64_t* row = bits + j * words;
+        if (((m0 & ~row[0]) | (m1 & ~row[1]) | (m2 & ~row[2])) != 0) cover_row(j);
+      }
+    } else if (use_mask) {
+      for (int j = j_lo; j <= j_hi; ++j) {
+        const uint64_t* row = bits + j * words;
+        uint64_t missing = 0;
+        for (int w = 0; w < words; ++w) missing |= mask[w] & ~row[w];
+        if (missing != 0) cover_row(j);
+      }
+    } else {
+      for (int j = j_lo; j <= j_hi; ++j) cover_row(j);
     }
   }
   rasterised_[g] = true;
@@ -648,8 +667,7 @@ bool DirectionSolver::ComputeArcOptimum(int g, int circle, const Eigen::Vector3d
     const double half = std::acos(t);
     push_wrapped(std::atan2(b, a) - half, 2.0 * half, j);
   }
-  std::sort(arc_covered_.begin(), arc_covered_.end(),
-            [](const Interval& x, const Interval& y) { return x.start < y.start; });
+  StableSortByKey(&arc_covered_, &arc_sorted_, [](const Interval& x) { return x.start; });
   bool found = false;
   double best_abs = kPi + 1.0;
   // Planes that cut the circle into S1 and S1-free pieces.

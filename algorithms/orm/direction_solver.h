@@ -186,6 +186,7 @@ class DirectionSolver {
   std::vector<double> prune_cos_;
   std::vector<std::pair<double, int>> generators_;
   std::vector<Interval> arc_covered_;
+  std::vector<Interval> arc_sorted_;  // StableSortByKey's working space for arc_covered_
   std::vector<double> arc_roots_;
   // ArcOptimum's answers per circle, valid in the NearestBoundary call whose arc_epoch_ they hold.
   struct ArcAnswer {
