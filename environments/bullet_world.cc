@@ -24,7 +24,18 @@ struct BulletWorld::Impl {
   std::vector<std::unique_ptr<btTriangleMesh>> meshes;  // before the shapes that read them
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> objects;
-  btDefaultCollisionConfiguration configuration;
+  // Small pools: this world only answers ray casts (contacts are FCL's, CollisionWorld), which
+  // take no contact manifolds or collision algorithms from them, and Bullet allocates from the
+  // heap beyond a pool anyway. The default 4096 + 4096 elements are megabytes that the
+  // constructor writes whole: in a 10 s closed-room episode, 10% of the time went to that write
+  // and its page faults.
+  static btDefaultCollisionConstructionInfo SmallPools() {
+    btDefaultCollisionConstructionInfo info;
+    info.m_defaultMaxPersistentManifoldPoolSize = 16;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = 16;
+    return info;
+  }
+  btDefaultCollisionConfiguration configuration{SmallPools()};
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   btCollisionWorld world{&dispatcher, &broadphase, &configuration};
