@@ -288,8 +288,8 @@ void DirectionSolver::Rasterise(int g) {
             (kPi / 2 - FastAcos(s) + kFastAcosErrorRad + kCoarseMarginRad) * inv_col_step;
         int k_lo = ioffset - static_cast<int>(offset - (t_axis - half));
         int k_hi = static_cast<int>(t_axis + half + offset) - ioffset;
-        // A fixed-length clear where the row fits the registers (a call to memset per cone was
-        // 2.5% of a closed-scene episode).
+        // A fixed-length clear where the row fits the registers (std::fill of a run-time length
+        // is a call to memset, once per cone).
         if (in_registers) {
           mask[0] = mask[1] = mask[2] = 0;
         } else {
@@ -306,6 +306,8 @@ void DirectionSolver::Rasterise(int g) {
     const uint64_t m0 = mask[0];
     const uint64_t m1 = words > 1 ? mask[1] : 0;
     const uint64_t m2 = words > 2 ? mask[2] : 0;
+    // Always inlined: three call sites below, and as a call it cost more than the branches the
+    // three loops save (callgrind, forest episode: 150 M instructions more).
     auto cover_row = [&](int j) __attribute__((always_inline)) {
       const double ratio = a * row_inv_cos_[j] - b * row_tan_[j];
       if (ratio >= 1.0) return;
