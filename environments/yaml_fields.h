@@ -60,6 +60,20 @@ class YamlReader {
     return "nothing";
   }
 
+  // A key as the "key" part of a message: itself when it reads as a name (letters, digits, '_',
+  // '-', '.'), else "(key)", so that a key holding ": " or a line break cannot pass for the
+  // message's own separators (found by the scene_parser fuzz target: a quoted key starting with
+  // ": "); the message's "got ..." part quotes such a key whole.
+  static std::string KeyName(const std::string& key) {
+    bool plain = !key.empty() && key.size() <= 64;
+    for (const char c : key) {
+      const bool name_char = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                             (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
+      plain = plain && name_char;
+    }
+    return plain ? key : "(key)";
+  }
+
   static std::string Join(const std::vector<std::string_view>& names) {
     std::string out;
     for (std::size_t i = 0; i < names.size(); ++i) {
@@ -89,13 +103,17 @@ class YamlReader {
         for (std::string_view name : valid) known = known || name == key;
         if (!key_node.IsScalar() || !known) {
           // A key that is no text (null, a sequence, a map) still gets a readable place.
-          reader.Fail(key_node, Child(key.empty() ? "(key)" : key),
+          reader.Fail(key_node, Child(KeyName(key)),
                       "expected one of the keys " + Join(valid) + ", got unknown key " +
                           Describe(key_node));
         }
         for (const auto& [seen, unused] : entries_) {
-          if (seen == key)
-            reader.Fail(key_node, Child(key), "expected each key once, got it twice");
+          if (seen == key) {
+            const std::string name = KeyName(key);
+            reader.Fail(key_node, Child(name),
+                        "expected each key once, got " +
+                            (name == key ? std::string("it") : Describe(key_node)) + " twice");
+          }
         }
         entries_.emplace_back(key, entry.second);
       }

@@ -8,6 +8,7 @@
 
 #include "algorithms/input_error.h"
 #include "environments/collision_world.h"
+#include "environments/yaml_fields.h"
 
 namespace oabench {
 namespace {
@@ -314,6 +315,29 @@ TEST(SceneLoaderErrorTest, UnknownKeysListTheValidOnes) {
 TEST(SceneLoaderErrorTest, DuplicateKey) {
   EXPECT_EQ(ErrorOf(Base("time_limit: 10\ntime_limit: 20\n")),
             "t.yaml:6:1: time_limit: expected each key once, got it twice");
+  // In a free-form map (any key accepted, as a suite's parameter sets), a repeated key that is
+  // no name is quoted.
+  const YamlReader reader("t.yaml");
+  try {
+    YamlReader::Fields(reader, YAML::Load("{\"a b\": 1, \"a b\": 2}"), "parameters", {});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "t.yaml:1:12: parameters.(key): expected each key once, got 'a b' twice");
+  }
+}
+
+// A key that does not read as a name is "(key)" in the key part of the message, and quoted whole
+// in its "got" part: one starting with ": " (the scene_parser fuzz target's input, kept in
+// tests/fuzz/corpus/scene_parser/regressions/) made the message's "key: what" unreadable.
+TEST(SceneLoaderErrorTest, AKeyThatIsNoNameIsQuotedNotTakenForTheMessagesKey) {
+  EXPECT_EQ(ErrorOf(Base("\": x: [1, 2]\": 3\n")),
+            "t.yaml:5:1: (key): expected one of the keys name, robot, control, sensor, start, "
+            "goal, bounds, time_limit, obstacles, got unknown key ': x: [1, 2]'");
+  EXPECT_EQ(ErrorOf(Base("sensor: { \"two\\nlines\": 3 }\n")),
+            "t.yaml:5:11: sensor.(key): expected one of the keys resolution_deg, range, "
+            "azimuth_fov_deg, elevation_fov_deg, noise_stddev, dropout, faults, got unknown key "
+            "'two\nlines'");
 }
 
 TEST(SceneLoaderErrorTest, ObstacleWithTwoShapes) {
