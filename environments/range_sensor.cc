@@ -80,8 +80,7 @@ inline bool ClipSlab(double o, double u, double inverse, double h, double* t_nea
 }
 
 inline bool ClipSlab(double o, double u, double h, double* t_near, double* t_far) {
-  if (u == 0.0) return std::abs(o) <= h;
-  return ClipSlab(o, u, 1.0 / u, h, t_near, t_far);
+  return ClipSlab(o, u, 1.0 / u, h, t_near, t_far);  // 1 / 0 is an unused infinity
 }
 
 // Entry distance into the box |x| <= h (body frame) along o + t u, o outside, `inverse` the
@@ -362,10 +361,6 @@ void RangeSensor::CoverSolid(const Eigen::Vector3d& center_R, bool cylinder, Sol
   }
   solid->first_ball = static_cast<int>(balls_.size());
   solid->ball_count = static_cast<int>(pieces_.size());
-  if (pieces_.size() == 1) {
-    balls_.push_back({center_R, radius_of(solid->half_size_m)});
-    return;
-  }
   for (const Piece& piece : pieces_) {
     balls_.push_back(
         {center_R + solid->R_BR.transpose() * piece.center_B, radius_of(piece.half_m)});
