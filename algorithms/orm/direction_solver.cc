@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "algorithms/orm/direction_fast_math.h"
+#include "algorithms/orm/pseudo_angle.h"
 #include "algorithms/orm/sphere_geometry.h"
 #include "algorithms/orm/stable_sort_by_key.h"
 
@@ -34,16 +35,6 @@ constexpr double kCoarseMarginRad = 2e-4;
 // Rows of up to this many 64-bit words are tested with the reach mask held in registers.
 constexpr int kRegisterWords = 3;
 constexpr double kFastAcosErrorRad = 1e-4;  // above FastAcos's 7e-5 rad
-
-// std::remainder(x, 2 pi) for |x| <= 2 pi (kPi's multiples), without the libm call: x itself on
-// [-pi, pi], else x + 2 pi or x - 2 pi, which is exact there (Sterbenz: pi <= |x| <= 2 pi), as
-// remainder's result always is; so both give the same bits (but for remainder's -0 at x = -2 pi,
-// which compares and computes as +0).
-inline double WrapToPi(double x) {
-  if (x < -kPi) return x + 2.0 * kPi;
-  if (x > kPi) return x - 2.0 * kPi;
-  return x;
-}
 
 }  // namespace
 
@@ -626,25 +617,28 @@ bool DirectionSolver::ComputeArcOptimum(int g, int circle, const Eigen::Vector3d
   const MotionConstraint& ci = constraints_[circle];
   const Eigen::Vector3d& u = ci.u_o;
   // v(phi) = cos(gamma) u + sin(gamma) (cos(phi) e1 + sin(phi) e2), phi = 0 nearest to r, so
-  // the best point of a set of arcs is the one with the smallest |phi|.
+  // the best point of a set of arcs is the one with the smallest |phi|. A point is held as
+  // w = (cos phi, sin phi) times a positive factor, and phi is compared by w's pseudo-angle,
+  // which orders points as phi does (also in |phi|): no arc cosine or arctangent per arc.
   const Eigen::Vector3d e1 = PerpendicularToward(u, r);
   const Eigen::Vector3d e2 = u.cross(e1);
   const double cg = ci.cos_gamma;
   const double sg = ci.sin_gamma;
-  auto at = [&](double phi) {
-    return Eigen::Vector3d(cg * u + sg * (std::cos(phi) * e1 + std::sin(phi) * e2)).normalized();
+  auto at = [&](const Eigen::Vector2d& w) {
+    const Eigen::Vector2d unit = w.normalized();
+    return Eigen::Vector3d(cg * u + sg * (unit.x() * e1 + unit.y() * e2)).normalized();
   };
+  auto point = [](const Eigen::Vector2d& w) { return ArcPoint{PseudoAngle(w), w}; };
+  // The ends of the arc of half-width h around direction c, cos h = t in (-1, 1): c turned by
+  // -h and by +h.
+  auto arc_ends = [&](const Eigen::Vector2d& c, double t, ArcPoint* lo, ArcPoint* hi) {
+    const double sin_h = std::sqrt((1.0 - t) * (1.0 + t));
+    *lo = point({c.x() * t + c.y() * sin_h, c.y() * t - c.x() * sin_h});
+    *hi = point({c.x() * t - c.y() * sin_h, c.y() * t + c.x() * sin_h});
+  };
+  const ArcPoint minus_pi{-2.0, {-1.0, 0.0}};
+  const ArcPoint plus_pi{2.0, {-1.0, 0.0}};
   arc_covered_.clear();
-  auto push_wrapped = [&](double start, double length, int owner) {
-    start = WrapToPi(start);  // atan2 - acos lies in [-2 pi, pi]
-    const double end = start + length;
-    if (end <= kPi) {
-      arc_covered_.push_back({start, end, owner});
-    } else {
-      arc_covered_.push_back({start, kPi, owner});
-      arc_covered_.push_back({-kPi, end - 2.0 * kPi, owner});
-    }
-  };
   for (int j : members_[g]) {
     if (j == circle) continue;
     const MotionConstraint& cj = constraints_[j];
@@ -656,65 +650,79 @@ bool DirectionSolver::ComputeArcOptimum(int g, int circle, const Eigen::Vector3d
     }
     const double a = e1.dot(cj.u_o);
     const double b = e2.dot(cj.u_o);
-    const double rho = std::sqrt(a * a + b * b) * sg;
     const double base = cg * u.dot(cj.u_o);
+    // Most cones that pass the test above still miss the circle (t >= 1 below: forest episode,
+    // two in three). Squared, with a relative margin far above the rounding of rho and t, that
+    // needs neither the square root nor the division, and the same cones are skipped.
+    const double miss = cj.cos_gamma - base;
+    if (miss > 0.0 && miss * miss > (a * a + b * b) * (sg * sg) * (1.0 + 1e-9)) continue;
+    const double rho = std::sqrt(a * a + b * b) * sg;
     // Strictly inside cone j where base + rho cos(phi - phi_j) > cos(gamma_j).
     if (!(rho > 1e-15)) {
       if (base > cj.cos_gamma + 1e-15) return false;  // the whole circle is inside cone j
       continue;
     }
-    const double t = (cj.cos_gamma - base) / rho;
+    const double t = miss / rho;
     if (t >= 1.0) continue;
-    if (t < -1.0) return false;
-    const double half = std::acos(t);
-    push_wrapped(std::atan2(b, a) - half, 2.0 * half, j);
+    if (t <= -1.0) return false;  // the whole circle is inside cone j
+    ArcPoint start, end;
+    arc_ends({a, b}, t, &start, &end);
+    if (start.key <= end.key) {
+      arc_covered_.push_back({start, end, j});
+    } else {  // the arc passes phi = pi
+      arc_covered_.push_back({start, plus_pi, j});
+      arc_covered_.push_back({minus_pi, end, j});
+    }
   }
-  StableSortByKey(&arc_covered_, &arc_sorted_, [](const Interval& x) { return x.start; });
+  StableSortByKey(&arc_covered_, &arc_sorted_, [](const Interval& x) { return x.start.key; });
   bool found = false;
-  double best_abs = kPi + 1.0;
-  // Planes that cut the circle into S1 and S1-free pieces.
+  double best_abs = 3.0;  // above every |key|
+  // Planes that cut the circle into S1 and S1-free pieces: where v(phi) . n = 0.
   auto plane_roots = [&](const Eigen::Vector3d& n, double lo, double hi) {
-    const double a = e1.dot(n) * sg;
-    const double b = e2.dot(n) * sg;
-    const double rho = std::sqrt(a * a + b * b);
+    const Eigen::Vector2d c(e1.dot(n) * sg, e2.dot(n) * sg);
+    const double rho = c.norm();
     if (!(rho > 1e-15)) return;
     const double t = -cg * u.dot(n) / rho;
     if (t <= -1.0 || t >= 1.0) return;
-    const double center = std::atan2(b, a);
-    const double half = std::acos(t);
-    for (double root : {center - half, center + half}) {
-      root = WrapToPi(root);  // atan2 +- acos lies in [-2 pi, 2 pi]
-      if (root > lo && root < hi) arc_roots_.push_back(root);
+    ArcPoint roots[2];
+    arc_ends(c, t, &roots[0], &roots[1]);
+    for (const ArcPoint& root : roots) {
+      if (root.key > lo && root.key < hi) arc_roots_.push_back(root);
     }
   };
-  auto free_arc = [&](double lo, double hi, int lo_owner, int hi_owner) {
-    if (hi < lo) return;
+  auto free_arc = [&](const ArcPoint& lo, const ArcPoint& hi, int lo_owner, int hi_owner) {
+    if (hi.key < lo.key) return;
     arc_roots_.clear();
     arc_roots_.push_back(lo);
-    plane_roots(planes_.n_A, lo, hi);
-    plane_roots(planes_.n_B, lo, hi);
-    for (const Eigen::Vector3d& n : hull_normals_[g]) plane_roots(n, lo, hi);
+    plane_roots(planes_.n_A, lo.key, hi.key);
+    plane_roots(planes_.n_B, lo.key, hi.key);
+    for (const Eigen::Vector3d& n : hull_normals_[g]) plane_roots(n, lo.key, hi.key);
     arc_roots_.push_back(hi);
-    std::sort(arc_roots_.begin() + 1, arc_roots_.end() - 1);
+    std::sort(arc_roots_.begin() + 1, arc_roots_.end() - 1,
+              [](const ArcPoint& x, const ArcPoint& y) { return x.key < y.key; });
     for (size_t k = 0; k + 1 < arc_roots_.size(); ++k) {
-      const double p = arc_roots_[k];
-      const double q = arc_roots_[k + 1];
-      if (!InFree1(g, at(0.5 * (p + q)), 0.0)) continue;
-      double phi;
+      const ArcPoint& p = arc_roots_[k];
+      const ArcPoint& q = arc_roots_[k + 1];
+      if (!InFree1(g, at(FromPseudoAngle(0.5 * (p.key + q.key))), 0.0)) continue;
+      Eigen::Vector2d w;
+      double abs_key;
       int owner;
-      if (p <= 0.0 && q >= 0.0) {
-        phi = 0.0;
+      if (p.key <= 0.0 && q.key >= 0.0) {
+        w = Eigen::Vector2d::UnitX();
+        abs_key = 0.0;
         owner = -1;
-      } else if (std::abs(p) < std::abs(q)) {
-        phi = p;
+      } else if (std::abs(p.key) < std::abs(q.key)) {
+        w = p.w;
+        abs_key = std::abs(p.key);
         owner = k == 0 ? lo_owner : -1;
       } else {
-        phi = q;
+        w = q.w;
+        abs_key = std::abs(q.key);
         owner = k + 2 == arc_roots_.size() ? hi_owner : -1;
       }
-      if (std::abs(phi) < best_abs) {
-        best_abs = std::abs(phi);
-        out->v = at(phi);
+      if (abs_key < best_abs) {
+        best_abs = abs_key;
+        out->v = at(w);
         out->score = out->v.dot(r);
         out->circle = circle;
         out->other = owner;
@@ -723,16 +731,18 @@ bool DirectionSolver::ComputeArcOptimum(int g, int circle, const Eigen::Vector3d
     }
   };
   // Walk the covered intervals; the gaps between them are the circle's part of the boundary.
-  double cursor = -kPi;
+  ArcPoint cursor = minus_pi;
   int cursor_owner = -1;
   for (const Interval& interval : arc_covered_) {
-    if (interval.start > cursor) free_arc(cursor, interval.start, cursor_owner, interval.owner);
-    if (interval.end > cursor) {
+    if (interval.start.key > cursor.key) {
+      free_arc(cursor, interval.start, cursor_owner, interval.owner);
+    }
+    if (interval.end.key > cursor.key) {
       cursor = interval.end;
       cursor_owner = interval.owner;
     }
   }
-  if (cursor < kPi) free_arc(cursor, kPi, cursor_owner, -1);
+  if (cursor.key < plus_pi.key) free_arc(cursor, plus_pi, cursor_owner, -1);
   return found;
 }
 

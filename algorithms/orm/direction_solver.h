@@ -108,9 +108,15 @@ class DirectionSolver {
     int circle = -1;  // a constraint whose cone circle carries v
     int other = -1;   // a second one (v at an intersection), or -1
   };
+  // A point of one cone circle in ComputeArcOptimum: its direction w in the circle's plane,
+  // (cos phi, sin phi) times a positive factor, and w's PseudoAngle (pseudo_angle.h).
+  struct ArcPoint {
+    double key;
+    Eigen::Vector2d w;
+  };
   struct Interval {
-    double start, end;  // angle along a circle, start <= end, within [-pi, pi]
-    int owner;          // the constraint (or -1: a plane) that bounds it
+    ArcPoint start, end;  // start.key <= end.key
+    int owner;            // the constraint (or -1: a plane) that bounds it
   };
 
   // Fills shape_members_[G] with G's cones less those found contained in another cone of G
@@ -187,7 +193,7 @@ class DirectionSolver {
   std::vector<std::pair<double, int>> generators_;
   std::vector<Interval> arc_covered_;
   std::vector<Interval> arc_sorted_;  // StableSortByKey's working space for arc_covered_
-  std::vector<double> arc_roots_;
+  std::vector<ArcPoint> arc_roots_;
   // ArcOptimum's answers per circle, valid in the NearestBoundary call whose arc_epoch_ they hold.
   struct ArcAnswer {
     uint32_t epoch = 0;

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <vector>
 
@@ -17,11 +16,11 @@ struct Item {
   bool operator==(const Item&) const = default;
 };
 
-// Seeded inputs of every length up to 3000 in a few shapes: ArcOptimum's (angles in [-pi, pi]
-// with a run of exactly -pi, the wrapped arcs), many exact ties, keys that share their top 32
-// bits (differ below 2^-20 relative), and magnitudes from 1e-300 to 1e300 of both signs.
+// Seeded inputs of every length up to 3000 in a few shapes: ArcOptimum's (pseudo-angles in
+// [-2, 2] with a run of exactly -2, the wrapped arcs), many exact ties, keys that share their top
+// 32 bits (differ below 2^-20 relative), and magnitudes from 1e-300 to 1e300 of both signs.
 std::vector<Item> Input(std::mt19937_64& rng, int n, int shape) {
-  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
+  std::uniform_real_distribution<double> pseudo_angle(-2.0, 2.0);
   std::uniform_int_distribution<int> small(0, 7);
   std::uniform_real_distribution<double> unit(0.0, 1.0), exponent(-300.0, 300.0);
   std::vector<Item> items;
@@ -29,7 +28,7 @@ std::vector<Item> Input(std::mt19937_64& rng, int n, int shape) {
     double key = 0.0;
     switch (shape) {
       case 0:
-        key = small(rng) == 0 ? -std::numbers::pi : angle(rng);
+        key = small(rng) == 0 ? -2.0 : pseudo_angle(rng);
         break;
       case 1:
         key = small(rng) - 3.5;

@@ -1,0 +1,31 @@
+#pragma once
+
+// A pseudo-angle of a direction of the plane: a number that orders directions as their angles
+// do, at one division instead of an arctangent. ArcOptimum sorts and compares hundreds of arc
+// ends per cone circle in cluttered scenes; with atan2 and acos for each, those two libm calls
+// were a tenth of a closed-scene ORM step (perf, forest).
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace oabench::orm {
+
+// key(w) for w = (x, y) != 0 at angle phi = atan2(y, x) in (-pi, pi]: y / (|x| + |y|) for x >= 0
+// (in [-1, 1]), 2 - that for x < 0 <= y and -2 - that for x, y < 0. It increases strictly with
+// phi, takes the values -2 < key <= 2, is odd in phi (but at phi = pi, where it is 2) and does not
+// depend on |w|; so |key| increases with |phi|, and key(w) = 0 exactly when phi = 0.
+inline double PseudoAngle(const Eigen::Vector2d& w) {
+  const double q = w.y() / (std::abs(w.x()) + std::abs(w.y()));
+  if (w.x() >= 0.0) return q;
+  return w.y() >= 0.0 ? 2.0 - q : -2.0 - q;
+}
+
+// A direction (of norm between 1 / sqrt(2) and 1) whose pseudo-angle is key, for key in [-2, 2]
+// (-2 gives the direction of 2, phi = pi).
+inline Eigen::Vector2d FromPseudoAngle(double key) {
+  if (key >= -1.0 && key <= 1.0) return {1.0 - std::abs(key), key};
+  const double y = key > 1.0 ? 2.0 - key : -2.0 - key;  // |y| < 1, the sign of key's half
+  return {std::abs(y) - 1.0, y};
+}
+
+}  // namespace oabench::orm
