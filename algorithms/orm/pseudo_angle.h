@@ -1,27 +1,27 @@
 #pragma once
 
 // A pseudo-angle of a direction of the plane: a number that orders directions as their angles
-// do, at one division instead of an arctangent. ArcOptimum sorts and compares hundreds of arc
-// ends per cone circle in cluttered scenes; with atan2 and acos for each, those two libm calls
-// were a tenth of a closed-scene ORM step (perf, forest).
+// do, at one division instead of an arctangent. The tunnel check sorts a cluster's projected
+// points by it; ArcOptimum sorts and compares hundreds of arc ends per cone circle in cluttered
+// scenes by it (with atan2 and acos for each, those two libm calls were a tenth of a closed-scene
+// ORM step: perf, forest).
 
 #include <Eigen/Core>
 #include <cmath>
 
 namespace oabench::orm {
 
-// key(w) for w = (x, y) != 0 at angle phi = atan2(y, x) in (-pi, pi]: y / (|x| + |y|) for x >= 0
-// (in [-1, 1]), 2 - that for x < 0 <= y and -2 - that for x, y < 0. It increases strictly with
-// phi, takes the values -2 < key <= 2, is odd in phi (but at phi = pi, where it is 2) and does not
+// key(w) for w = (x, y) != 0 at angle phi = atan2(y, x) in [-pi, pi]: y / (|x| + |y|) for
+// x >= 0 (in [-1, 1]), and +-2 - that for x < 0, with y's sign (so, as atan2, -2 at phi = -pi,
+// y = -0, and 2 at phi = pi, y = +0). It increases strictly with phi, is odd in it and does not
 // depend on |w|; so |key| increases with |phi|, and key(w) = 0 exactly when phi = 0.
 inline double PseudoAngle(const Eigen::Vector2d& w) {
   const double q = w.y() / (std::abs(w.x()) + std::abs(w.y()));
-  if (w.x() >= 0.0) return q;
-  return w.y() >= 0.0 ? 2.0 - q : -2.0 - q;
+  return w.x() >= 0.0 ? q : std::copysign(2.0, w.y()) - q;
 }
 
 // A direction (of norm between 1 / sqrt(2) and 1) whose pseudo-angle is key, for key in [-2, 2]
-// (-2 gives the direction of 2, phi = pi).
+// (-2 gives the direction of 2: phi = pi, y = +0).
 inline Eigen::Vector2d FromPseudoAngle(double key) {
   if (key >= -1.0 && key <= 1.0) return {1.0 - std::abs(key), key};
   const double y = key > 1.0 ? 2.0 - key : -2.0 - key;  // |y| < 1, the sign of key's half

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "algorithms/orm/floor_to_int.h"
+#include "algorithms/orm/pseudo_angle.h"
 
 namespace oabench::orm {
 namespace {
@@ -161,13 +162,6 @@ bool PairLeavesHole(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
   if (hi > h && free_at(lo >= h ? lo + margin : h)) return true;
   if (lo < -h && free_at(hi <= -h ? hi - margin : -h)) return true;
   return false;
-}
-
-// A pseudo-angle of v (not zero) in [-2, 2]: y / (|x| + |y|) for x >= 0, continued through
-// x < 0 to +-2 at theta = +-pi; it increases with atan2(y, x) and has y's sign there too.
-double PseudoAngle(const Eigen::Vector2d& v) {
-  const double a = v.y() / (std::abs(v.x()) + std::abs(v.y()));
-  return v.x() >= 0.0 ? a : std::copysign(2.0, v.y()) - a;
 }
 
 // The sort key of the angular order as first written: atan2 quantised to 32 bits (about

@@ -46,8 +46,8 @@ TEST(PseudoAngleTest, MarksZeroThePoleAndTheAxes) {
   EXPECT_EQ(PseudoAngle({3.0, 0.0}), 0.0);
   EXPECT_EQ(PseudoAngle({0.0, 2.0}), 1.0);
   EXPECT_EQ(PseudoAngle({0.0, -2.0}), -1.0);
-  EXPECT_EQ(PseudoAngle({-5.0, 0.0}), 2.0);
-  EXPECT_EQ(PseudoAngle({-5.0, -0.0}), 2.0);  // phi = pi, also from below
+  EXPECT_EQ(PseudoAngle({-5.0, 0.0}), 2.0);    // phi = pi
+  EXPECT_EQ(PseudoAngle({-5.0, -0.0}), -2.0);  // phi = -pi, as atan2 has it
   EXPECT_LT(PseudoAngle({-1.0, -1e-300}), -1.999);
 }
 
