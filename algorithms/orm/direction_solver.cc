@@ -628,13 +628,11 @@ bool DirectionSolver::ComputeArcOptimum(int g, int circle, const Eigen::Vector3d
     const Eigen::Vector2d unit = w.normalized();
     return Eigen::Vector3d(cg * u + sg * (unit.x() * e1 + unit.y() * e2)).normalized();
   };
-  auto point = [](const Eigen::Vector2d& w) { return ArcPoint{PseudoAngle(w), w}; };
-  // The ends of the arc of half-width h around direction c, cos h = t in (-1, 1): c turned by
-  // -h and by +h.
-  auto arc_ends = [&](const Eigen::Vector2d& c, double t, ArcPoint* lo, ArcPoint* hi) {
-    const double sin_h = std::sqrt((1.0 - t) * (1.0 + t));
-    *lo = point({c.x() * t + c.y() * sin_h, c.y() * t - c.x() * sin_h});
-    *hi = point({c.x() * t - c.y() * sin_h, c.y() * t + c.x() * sin_h});
+  // The ends of the arc of half-width h around direction c, cos h = t in (-1, 1).
+  auto arc_ends = [](const Eigen::Vector2d& c, double t, ArcPoint* lo, ArcPoint* hi) {
+    ArcEnds(c, t, &lo->w, &hi->w);
+    lo->key = PseudoAngle(lo->w);
+    hi->key = PseudoAngle(hi->w);
   };
   const ArcPoint minus_pi{-2.0, {-1.0, 0.0}};
   const ArcPoint plus_pi{2.0, {-1.0, 0.0}};

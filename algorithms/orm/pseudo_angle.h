@@ -28,4 +28,12 @@ inline Eigen::Vector2d FromPseudoAngle(double key) {
   return {std::abs(y) - 1.0, y};
 }
 
+// The ends of the arc of half-width h around direction c, for cos h = t in [-1, 1]: c turned by
+// -h (into *lo) and by +h (into *hi), both of c's length; an arc's ends found without its angles.
+inline void ArcEnds(const Eigen::Vector2d& c, double t, Eigen::Vector2d* lo, Eigen::Vector2d* hi) {
+  const double sin_h = std::sqrt((1.0 - t) * (1.0 + t));
+  *lo = {c.x() * t + c.y() * sin_h, c.y() * t - c.x() * sin_h};
+  *hi = {c.x() * t - c.y() * sin_h, c.y() * t + c.x() * sin_h};
+}
+
 }  // namespace oabench::orm

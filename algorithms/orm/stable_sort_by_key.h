@@ -1,12 +1,12 @@
 #pragma once
 
-// A stable sort by a double key for the hot loops of the direction solver (ArcOptimum sorts
-// hundreds of arc intervals per call in closed scenes, where std::sort's mispredicted compares
-// took 5-13% of an episode's time). Least-significant-digit radix passes over the top 32 bits of
-// an order-preserving integer image of the key, then one insertion pass on the full key to order
-// what those bits left tied. The result is std::stable_sort's by `<` on the key: ties keep their
-// input order (std::sort leaves it unspecified). No allocation once `scratch` and the caller's
-// vector have reached their size.
+// A stable sort by a double key for the ORM's hot loops: ArcOptimum sorts hundreds of arc
+// intervals per call in closed scenes (where std::sort's mispredicted compares took 5-13% of an
+// episode's time), and the tunnel check a cluster's points by angle. Least-significant-digit radix
+// passes over the top 32 bits of an order-preserving integer image of the key, then one insertion
+// pass on the full key to order what those bits left tied. The result is std::stable_sort's by `<`
+// on the key: ties keep their input order (std::sort leaves it unspecified). No allocation once
+// `scratch` and the caller's vector have reached their size.
 
 #include <array>
 #include <bit>
@@ -54,7 +54,8 @@ void StableSortByKey(std::vector<T>* items, std::vector<T>* scratch, KeyOf key_o
   // One histogram per byte of the top 32 bits, all from one read of the keys.
   std::array<std::array<std::uint32_t, 256>, 4> counts{};
   for (const T& item : v) {
-    const auto top = static_cast<std::uint32_t>(stable_sort_detail::OrderedBits(key_of(item)) >> 32);
+    const auto top =
+        static_cast<std::uint32_t>(stable_sort_detail::OrderedBits(key_of(item)) >> 32);
     for (int d = 0; d < 4; ++d) ++counts[d][(top >> (8 * d)) & 0xff];
   }
   scratch->resize(n);

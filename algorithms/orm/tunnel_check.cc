@@ -8,6 +8,7 @@
 
 #include "algorithms/orm/floor_to_int.h"
 #include "algorithms/orm/pseudo_angle.h"
+#include "algorithms/orm/stable_sort_by_key.h"
 
 namespace oabench::orm {
 namespace {
@@ -189,28 +190,18 @@ bool TunnelChecker::ClusterBlocks(std::span<const Eigen::Vector2d> projected, do
   keys.resize(k);
   const double on_axis2 = 1e-24 * radius_m * radius_m;
   // Angular order without atan2: the pseudo-angle (PseudoAngle) increases with the angle, so the
-  // order by it is the order by angle; the sort key is it quantised to 32 bits, then the index.
-  // Where two pseudo-angles are closer than kTie the order is settled by the atan2 key of the
-  // rule as first written (the angle quantised to 32 bits, then the index), so the order is that
-  // rule's exactly; kTie is far above both quantisation steps (about 1e-9).
-  constexpr double kToKey = 4294967295.0 / 4.0;
+  // order by it is the order by angle (stable: ties by index). Where two pseudo-angles are closer
+  // than kTie the order is settled by the atan2 key of the rule as first written (the angle
+  // quantised to 32 bits, then the index), so the order is that rule's exactly: kTie is far above
+  // that quantisation step (about 1.5e-9 rad), and elements kTie apart in pseudo-angle are more
+  // than kTie apart in angle.
   for (int i = 0; i < k; ++i) {
     // A point projected onto xc itself has no angle; its disc is T itself, which it covers.
     if (projected[i].squaredNorm() <= on_axis2) return true;
     angle[i] = PseudoAngle(projected[i]);
-    const auto q = static_cast<uint64_t>((angle[i] + 2.0) * kToKey);
-    keys[i] = (q << 32) | static_cast<uint32_t>(i);
+    order[i] = i;
   }
-  // LSD radix sort on the 32 angle bits (the index bits start in order; the sort is stable).
-  scratch->key_buffer.resize(k);
-  for (int shift = 32; shift < 64; shift += 8) {
-    uint32_t count[257] = {};
-    for (const uint64_t key : keys) ++count[((key >> shift) & 0xff) + 1];
-    for (int b = 0; b < 256; ++b) count[b + 1] += count[b];
-    for (const uint64_t key : keys) scratch->key_buffer[count[(key >> shift) & 0xff]++] = key;
-    keys.swap(scratch->key_buffer);
-  }
-  for (int i = 0; i < k; ++i) order[i] = static_cast<int>(keys[i] & 0xffffffffu);
+  StableSortByKey(&order, &scratch->order_buffer, [&](int i) { return angle[i]; });
   constexpr double kTie = 1e-8;
   for (int i = 0; i + 1 < k;) {
     int end = i + 1;  // [i, end): a run of near-equal pseudo-angles

@@ -29,8 +29,8 @@ enum class HoleRule {
 struct ClusterScratch {
   std::vector<double> angle;
   std::vector<int> order;
-  std::vector<uint64_t> keys;
-  std::vector<uint64_t> key_buffer;
+  std::vector<uint64_t> keys;     // the atan2 keys of near-tied runs
+  std::vector<int> order_buffer;  // StableSortByKey's working space for order
   std::vector<int> cell_start;
   std::vector<int> cell_cursor;
   std::vector<int> cell_points;

@@ -64,5 +64,26 @@ TEST(PseudoAngleTest, FromPseudoAngleInvertsIt) {
   EXPECT_EQ(PseudoAngle(FromPseudoAngle(-2.0)), 2.0);
 }
 
+// ArcOptimum takes an arc's ends from ArcEnds instead of atan2(c) -+ acos(t): they must be the
+// same points, of c's length.
+TEST(PseudoAngleTest, ArcEndsAreTheCentreTurnedByTheHalfWidthBothWays) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
+  std::uniform_real_distribution<double> cosine(-1.0, 1.0);
+  std::uniform_real_distribution<double> log_scale(-20.0, 20.0);
+  for (int i = 0; i < 10000; ++i) {
+    const double phi = angle(rng);
+    const double t = cosine(rng);
+    const double length = std::exp(log_scale(rng));
+    Eigen::Vector2d lo, hi;
+    ArcEnds(Direction(phi, length), t, &lo, &hi);
+    const double h = std::acos(t);
+    const Eigen::Vector2d want_lo = Direction(phi - h, length);
+    const Eigen::Vector2d want_hi = Direction(phi + h, length);
+    ASSERT_LE((lo - want_lo).norm(), 1e-12 * length) << phi << " " << t;
+    ASSERT_LE((hi - want_hi).norm(), 1e-12 * length) << phi << " " << t;
+  }
+}
+
 }  // namespace
 }  // namespace oabench::orm
