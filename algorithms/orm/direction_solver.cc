@@ -642,16 +642,26 @@ bool DirectionSolver::ComputeArcOptimum(int g, int circle, const Eigen::Vector3d
     const MotionConstraint& cj = constraints_[j];
     // Cone j misses the circle when angle(u, u_j) > gamma + gamma_j: one dot product (the
     // 1e-9 leaves the borderline to the exact test below, which agrees there).
-    if (ci.gamma_rad + cj.gamma_rad < kPi &&
-        u.dot(cj.u_o) < cg * cj.cos_gamma - sg * cj.sin_gamma - 1e-9) {
+    const double d = u.dot(cj.u_o);
+    if (ci.gamma_rad + cj.gamma_rad < kPi && d < cg * cj.cos_gamma - sg * cj.sin_gamma - 1e-9) {
+      continue;
+    }
+    // Cone j nested inside cone i (angle(u, u_j) < gamma - gamma_j) leaves the circle outside
+    // it: in the forest, half of the cones tested here. The dot product above tells, with margins
+    // that leave every borderline case to the exact test below (which skips these cones too):
+    // 1e-5 in the cosine puts the angle at least 1e-5 rad inside, and with gamma_j >= 0.01 and
+    // gamma <= pi - 0.01 the circle then clears cone j by at least 5e-8 in cosine, far above
+    // that test's relative margin of 1e-9. So the same cones are skipped and the same arcs kept.
+    if (ci.gamma_rad <= kPi - 0.01 && cj.gamma_rad >= 0.01 && cj.gamma_rad < ci.gamma_rad &&
+        d > cg * cj.cos_gamma + sg * cj.sin_gamma + 1e-5) {
       continue;
     }
     const double a = e1.dot(cj.u_o);
     const double b = e2.dot(cj.u_o);
-    const double base = cg * u.dot(cj.u_o);
-    // Most cones that pass the test above still miss the circle (t >= 1 below: forest episode,
-    // two in three). Squared, with a relative margin far above the rounding of rho and t, that
-    // needs neither the square root nor the division, and the same cones are skipped.
+    const double base = cg * d;
+    // A cone that misses the circle (t >= 1 below; the tests above leave few) is told apart
+    // squared, with a relative margin far above the rounding of rho and t: neither the square
+    // root nor the division, and the same cones are skipped.
     const double miss = cj.cos_gamma - base;
     if (miss > 0.0 && miss * miss > (a * a + b * b) * (sg * sg) * (1.0 + 1e-9)) continue;
     const double rho = std::sqrt(a * a + b * b) * sg;
