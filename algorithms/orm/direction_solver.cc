@@ -682,7 +682,13 @@ bool DirectionSolver::ComputeArcOptimum(int g, int circle, const Eigen::Vector3d
       arc_covered_.push_back({minus_pi, end, j});
     }
   }
-  StableSortByKey(&arc_covered_, &arc_sorted_, [](const Interval& x) { return x.start.key; });
+  // Sorted as (start key, index) pairs, a third of an Interval's size: the radix passes move
+  // less. Stable, so the order is the one of sorting the intervals themselves.
+  arc_order_.resize(arc_covered_.size());
+  for (size_t m = 0; m < arc_covered_.size(); ++m) {
+    arc_order_[m] = {arc_covered_[m].start.key, static_cast<int>(m)};
+  }
+  StableSortByKey(&arc_order_, &arc_order_scratch_, [](const ArcKey& x) { return x.key; });
   bool found = false;
   double best_abs = 3.0;  // above every |key|
   // Planes that cut the circle into S1 and S1-free pieces: where v(phi) . n = 0.
@@ -741,7 +747,8 @@ bool DirectionSolver::ComputeArcOptimum(int g, int circle, const Eigen::Vector3d
   // Walk the covered intervals; the gaps between them are the circle's part of the boundary.
   ArcPoint cursor = minus_pi;
   int cursor_owner = -1;
-  for (const Interval& interval : arc_covered_) {
+  for (const ArcKey& sorted : arc_order_) {
+    const Interval& interval = arc_covered_[sorted.index];
     if (interval.start.key > cursor.key) {
       free_arc(cursor, interval.start, cursor_owner, interval.owner);
     }

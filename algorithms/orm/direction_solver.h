@@ -192,7 +192,12 @@ class DirectionSolver {
   std::vector<double> prune_cos_;
   std::vector<std::pair<double, int>> generators_;
   std::vector<Interval> arc_covered_;
-  std::vector<Interval> arc_sorted_;  // StableSortByKey's working space for arc_covered_
+  struct ArcKey {
+    double key;  // an interval's start.key
+    int index;   // into arc_covered_
+  };
+  std::vector<ArcKey> arc_order_;          // arc_covered_ in the order of their start keys
+  std::vector<ArcKey> arc_order_scratch_;  // StableSortByKey's working space
   std::vector<ArcPoint> arc_roots_;
   // ArcOptimum's answers per circle, valid in the NearestBoundary call whose arc_epoch_ they hold.
   struct ArcAnswer {
