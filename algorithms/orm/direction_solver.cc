@@ -464,11 +464,14 @@ bool DirectionSolver::ProjectIntoFree1(int g, Eigen::Vector3d* v) const {
 
 bool DirectionSolver::IsBoundaryCell(int g, int row, int col) const {
   if (!Covered(g, row, col)) return false;
-  const int half = cols_ / 2;
-  const bool open =
-      !Covered(g, row, (col + 1) % cols_) || !Covered(g, row, (col + cols_ - 1) % cols_) ||
-      (row > 0 ? !Covered(g, row - 1, col) : !Covered(g, 0, (col + half) % cols_)) ||
-      (row < rows_ - 1 ? !Covered(g, row + 1, col) : !Covered(g, rows_ - 1, (col + half) % cols_));
+  // Neighbours around the azimuth wrap, and across a pole (the cell half a turn away), by a
+  // compare and not the % of a run-time divisor (an integer division each).
+  const int right = col + 1 == cols_ ? 0 : col + 1;
+  const int left = col == 0 ? cols_ - 1 : col - 1;
+  const int across = col < cols_ / 2 ? col + cols_ / 2 : col - cols_ / 2;
+  const bool open = !Covered(g, row, right) || !Covered(g, row, left) ||
+                    (row > 0 ? !Covered(g, row - 1, col) : !Covered(g, 0, across)) ||
+                    (row < rows_ - 1 ? !Covered(g, row + 1, col) : !Covered(g, rows_ - 1, across));
   return open && InFree1(g, CellDirection(row, col), 0.0);
 }
 
@@ -789,8 +792,11 @@ bool DirectionSolver::NearestBoundary(int g, const Eigen::Vector3d& r, Eigen::Ve
   auto scan_row = [&](int j) {
     // Walk outward from the column nearest theta_r; the dot with r falls with |dtheta|.
     for (int dir = -1; dir <= 1; dir += 2) {
+      // Column k_r - step (dir < 0) or k_r + 1 + step (dir > 0), wrapped: one step of a column
+      // each time, so a compare wraps it (no % per cell).
+      int k = dir > 0 ? (k_r + 1 == cols_ ? 0 : k_r + 1) : k_r;
       for (int step = 0; step <= cols_ / 2; ++step) {
-        const int k = ((k_r + (dir > 0 ? step + 1 : -step)) % cols_ + cols_) % cols_;
+        if (step > 0) k = dir > 0 ? (k + 1 == cols_ ? 0 : k + 1) : (k == 0 ? cols_ - 1 : k - 1);
         const Eigen::Vector3d& v = CellDirection(j, k);
         const double score = v.dot(r);
         if (score < threshold) break;
