@@ -40,7 +40,8 @@ constexpr double kFastAcosErrorRad = 1e-4;  // above FastAcos's 7e-5 rad
 
 DirectionSolver::DirectionSolver() : DirectionSolver(Options{}) {}
 
-DirectionSolver::DirectionSolver(const Options& options) : options_(options) {
+DirectionSolver::DirectionSolver(const Options& options)
+    : options_(options), covered_cones_(options.neighbour_cell_rad) {
   const double res = std::clamp(options_.grid_resolution_rad, 0.1 * kPi / 180.0, 10 * kPi / 180.0);
   rows_ = std::max(2, static_cast<int>(std::lround(kPi / res)));
   cols_ = 2 * rows_;
@@ -179,7 +180,7 @@ void DirectionSolver::Rasterise(int g) {
   const bool skip = options_.coarse_raster;
   // Widest cones first: they cover most of the union, so the rows of the narrower cones that
   // follow are often covered already and skipped (counting sort on gamma, descending).
-  const std::vector<int>& members = members_[g];
+  const std::vector<int>& members = boundary_members_[g];
   constexpr int kBins = 64;
   std::array<int, kBins + 1> bin_start{};
   auto bin_of = [](double gamma) {
@@ -512,7 +513,7 @@ bool DirectionSolver::RefineCell(int g, const Eigen::Vector3d& v_c, const Eigen:
   // farther cannot contain the cell (the cell has an uncovered neighbour closer than near_rad_),
   // so it contains no point of the window either: checking the near cones is exact there.
   near_cones_.clear();
-  for (int index : members_[g]) {
+  for (int index : boundary_members_[g]) {
     const double c = v_c.dot(constraints_[index].u_o);
     if (c >= cones_[index].cos_near_lo && c <= cones_[index].cos_near_hi) {
       near_cones_.push_back(index);
@@ -640,7 +641,7 @@ bool DirectionSolver::ComputeArcOptimum(int g, int circle, const Eigen::Vector3d
   const ArcPoint minus_pi{-2.0, {-1.0, 0.0}};
   const ArcPoint plus_pi{2.0, {-1.0, 0.0}};
   arc_covered_.clear();
-  for (int j : members_[g]) {
+  for (int j : boundary_members_[g]) {
     if (j == circle) continue;
     const MotionConstraint& cj = constraints_[j];
     // Cone j misses the circle when angle(u, u_j) > gamma + gamma_j: one dot product (the
@@ -1039,6 +1040,7 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
   if (constraints_.size() < points_R.size()) {
     constraints_.resize(points_R.size());
     cones_.resize(points_R.size());
+    cone_cell_.resize(points_R.size());
     arc_answers_.resize(points_R.size());
   }
   for (auto& m : members_) m.clear();
@@ -1090,6 +1092,7 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
         c.gamma_rad + near >= kPi ? -2.0 : c.cos_gamma * cos_near - c.sin_gamma * sin_near;
     cone.cos_near_hi =
         c.gamma_rad - near <= 0.0 ? 2.0 : c.cos_gamma * cos_near + c.sin_gamma * sin_near;
+    cone_cell_[n] = covered_cones_.CellOf(cone.theta, cone.psi);
     members_[c.subspace].push_back(n);
     ++n;
   }
@@ -1122,6 +1125,11 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
     pruned_[g] = false;
     hull_normals_[g].clear();
     if (members_[g].empty()) continue;
+    if (options_.drop_covered_cones) {
+      covered_cones_.Filter(constraints(), cone_cell_, members_[g], &boundary_members_[g]);
+    } else {
+      boundary_members_[g] = members_[g];
+    }
     Rasterise(g);
     BuildHull(g, u_t);
   }

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "algorithms/orm/covered_cones.h"
 #include "algorithms/orm/direction_combination.h"
 #include "algorithms/orm/motion_constraints.h"
 #include "algorithms/orm/subspaces.h"
@@ -47,7 +48,11 @@ struct DirectionSolution {
 // circle-circle and circle-plane intersections among the constraints that pass through the cell's
 // neighbourhood); from the winner the boundary is followed circle by circle with each circle's
 // exact optimum (ArcOptimum), so u_dom is not quantised to the grid, also where the objective is
-// flat. Whether SD is empty is decided on the grid's cell centres.
+// flat. Whether SD is empty is decided on the grid's cell centres. The boundary search (raster,
+// refinement, ArcOptimum) leaves out the cones found inside the union of their neighbours'
+// cones (covered_cones.h): about two in three in a closed room, with the union, its raster
+// cells and ArcOptimum's answers unchanged; the refinement's nearest circles are then taken
+// among the cones kept.
 //
 // No boundary (the tube ambiguity of spec section 4): when G's cones cover every direction
 // outside G's S1 sets, the cones are shrunk by the smallest common angle that opens a boundary,
@@ -71,6 +76,12 @@ class DirectionSolver {
     // The raster's skip of rows a cone cannot add to (its reachable columns there are covered
     // already): exact, only faster; off gives the plain per-row raster (tests compare the two).
     bool coarse_raster = true;
+    // Leave out of the boundary search the cones found inside the union of their neighbours'
+    // cones (covered_cones.h): exact, only faster; off searches every cone (tests compare).
+    bool drop_covered_cones = true;
+    // The cell of the neighbour grid of that test: the sector size, so that each sector's point
+    // lies in its sector's cell.
+    double neighbour_cell_rad = 3.0 * std::numbers::pi / 180.0;
   };
 
   DirectionSolver();
@@ -177,6 +188,11 @@ class DirectionSolver {
   int constraint_count_ = 0;
   std::array<std::vector<int>, 4> members_;        // every constraint, per subspace
   std::array<std::vector<int>, 4> shape_members_;  // G's cones less contained ones (PruneSubspace)
+  // G's cones less those inside the union of their neighbours (CoveredCones): the cones of the
+  // raster, the refinement and ArcOptimum.
+  std::array<std::vector<int>, 4> boundary_members_;
+  CoveredCones covered_cones_;
+  std::vector<int> cone_cell_;  // per constraint: its cell of covered_cones_' grid
   std::array<bool, 4> rasterised_ = {false, false, false, false};
   std::array<bool, 4> pruned_ = {false, false, false, false};
   std::array<std::vector<Eigen::Vector3d>, 4> hull_normals_;

@@ -27,11 +27,22 @@ ParameterTable OrmAvoider::Parameters::Describe() {
 
 void OrmAvoider::Parameters::Validate() const { CheckParameterRanges(*this, "orm"); }
 
+namespace {
+// The neighbour grid of the solver's covered-cone test takes the sector size: a sector's point
+// then lies in its sector's cell, and the 8 cells around hold the neighbouring sectors' points.
+orm::DirectionSolver::Options SolverOptions(double sector_size_rad) {
+  orm::DirectionSolver::Options options;
+  options.neighbour_cell_rad = sector_size_rad;
+  return options;
+}
+}  // namespace
+
 OrmAvoider::OrmAvoider() : OrmAvoider(Parameters{}) {}
 
 OrmAvoider::OrmAvoider(const Parameters& parameters)
     : parameters_((parameters.Validate(), parameters)),
-      sectors_(parameters.sector_size_deg * kRadPerDeg) {
+      sectors_(parameters.sector_size_deg * kRadPerDeg),
+      solver_(SolverOptions(parameters.sector_size_deg * kRadPerDeg)) {
   selector_.set_require_fit(parameters_.subgoal_fit != 0.0);
 }
 
