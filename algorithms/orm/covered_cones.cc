@@ -88,22 +88,26 @@ bool CoveredCones::CoveredBy(std::span<const MotionConstraint> constraints, int 
   // Wide cones are not convex, and at the poles the frame (east, north) is not defined.
   const double x = j.u_o.x(), y = j.u_o.y(), z = j.u_o.z();
   const double h2 = x * x + y * y;
-  if (!(j.gamma_rad < kPi / 2) || !(h2 > 1e-12)) return false;
+  if (!(h2 > 1e-12)) return false;
   const double inv_h = 1.0 / std::sqrt(h2);
   const double h = h2 * inv_h;
   // The grown circle of j: q(phi) = A u_j + B (cos phi east + sin phi north), A = cos(g_j +
   // grow), B = sin(g_j + grow); q . u_k = A d + B (cos phi t_x + sin phi t_y), d = u_j . u_k.
   const double a = j.cos_gamma * kCosGrow - j.sin_gamma * kSinGrow;
-  const double inv_b = 1.0 / (j.sin_gamma * kCosGrow + j.cos_gamma * kSinGrow);
+  const double b = j.sin_gamma * kCosGrow + j.cos_gamma * kSinGrow;
+  if (!(b > 1e-6)) return false;  // the grown cone would hold every direction
+  const double inv_b = 1.0 / b;
   for (int n = 0; n < 4; ++n) {
     const int cell = neighbours.cells[n];
     if (stamp_[cell] != epoch_) return false;  // no cone of this call there
     const MotionConstraint& k = constraints[owner_[cell]];
-    if (!(k.gamma_rad <= kPi / 2)) return false;
     // Cone k shrunk: v . u_k > cos(g_k - shrink); u_j itself must lie inside.
     const double inner = k.cos_gamma * kCosShrink + k.sin_gamma * kSinShrink;
     const double d = j.u_o.dot(k.u_o);
     if (!(d > inner)) return false;
+    // A wide k (not convex) holds a slice of j when the angle between the axes is at most pi -
+    // (g_j + grow), the radius of the cap j leaves free: d >= cos of it = -A.
+    if (k.gamma_rad > kPi / 2 && !(d >= -a)) return false;
     const double t_x = (x * k.u_o.y() - y * k.u_o.x()) * inv_h;                      // . east
     const double t_y = h * k.u_o.z() - z * (x * k.u_o.x() + y * k.u_o.y()) * inv_h;  // . north
     // q(phi) inside k where cos phi t_x + sin phi t_y > tau.

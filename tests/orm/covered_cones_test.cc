@@ -168,7 +168,8 @@ TEST(CoveredCones, KeptConesCoverEveryLeftOutConeWhenNeighboursDifferWidely) {
   // up to tens of degrees, so many tests are near misses (where a looser test would leave out
   // a cone whose rim sticks out of its neighbours).
   std::mt19937_64 rng(2024);
-  std::uniform_real_distribution<double> log_range(std::log(0.6), std::log(6.0));
+  // From 0.35 m (inside R + Ds = 0.9 m: anti-cones wider than 90 deg) to 6 m.
+  std::uniform_real_distribution<double> log_range(std::log(0.35), std::log(6.0));
   CoveredCones filter(kSectorRad);
   const int rows = 120, columns = 61;
   int total_left_out = 0;
@@ -181,7 +182,7 @@ TEST(CoveredCones, KeptConesCoverEveryLeftOutConeWhenNeighboursDifferWidely) {
     for (int i = 0; i < rows; ++i) {
       for (int j = 1; j + 1 < columns; ++j) {
         const double smooth =
-            std::exp(std::log(2.0) + 0.5 * std::sin(0.1 * i) * std::cos(0.13 * j));
+            std::exp(std::log(1.2) + 0.9 * std::sin(0.1 * i) * std::cos(0.13 * j));
         const double range =
             std::exp((1.0 - roughness) * std::log(smooth) + roughness * log_range(rng));
         points.push_back(range * testing::GridRayDirection(i, j, rows, columns));
@@ -235,16 +236,19 @@ MotionConstraint Cone(const Eigen::Vector3d& u, double gamma_rad) {
   return c;
 }
 
-TEST(CoveredCones, LeavesOutAConeOnlyWhenItsFourNeighboursCoverIt) {
-  // One cone of 20 deg on the 3 deg grid and its 4 neighbours beside it, all of one half-angle
-  // g from 20 deg - 1.3 cells to 20 deg + 0.3 cells. Truth by sampling the grown cone against
-  // the shrunk neighbours: the filter may leave the cone out only when it is covered, and must
-  // when the neighbours are at most 0.3 cells narrower (well covered). Near g = 20 deg - 0.7
-  // cells the rim midway between two neighbours is what decides: a test of each neighbour's
-  // own direction alone would pass there wrongly.
+// `must_leave_out`: whether neighbours at most 0.3 cells narrower must make the filter leave the
+// cone out (not when the cap it leaves free is narrower than the axes' spacing: then a wide
+// neighbour's slice is not proven).
+void SweepNeighbours(double gamma_j_deg, bool must_leave_out = true) {
+  // One cone (20 deg; anti-cones below) on the 3 deg grid and its 4 neighbours beside it, all of
+  // one half-angle g from 20 deg - 1.3 cells to 20 deg + 0.3 cells. Truth by sampling the grown
+  // cone against the shrunk neighbours: the filter may leave the cone out only when it is covered,
+  // and must when the neighbours are at most 0.3 cells narrower (well covered). Near g = 20 deg -
+  // 0.7 cells the rim midway between two neighbours is what decides: a test of each neighbour's own
+  // direction alone would pass there wrongly.
   const int rows = 120, columns = 61;
   const int i = 41, j = 20;  // (row + column) odd: the 4 cells beside it are its covers
-  const double gamma_j = 20.0 * kPi / 180.0;
+  const double gamma_j = gamma_j_deg * kPi / 180.0;
   CoveredCones filter(kSectorRad);
   int left_out_count = 0;
   for (int step = 0; step <= 32; ++step) {
@@ -283,13 +287,30 @@ TEST(CoveredCones, LeavesOutAConeOnlyWhenItsFourNeighboursCoverIt) {
     }
     if (left_out) {
       ++left_out_count;
-      EXPECT_TRUE(covered) << "left out, not covered, neighbours at " << cells << " cells";
+      EXPECT_TRUE(covered) << "left out, not covered, neighbours at " << cells << " cells, cone "
+                           << gamma_j_deg << " deg";
     }
-    if (cells >= -0.3) {
-      EXPECT_TRUE(left_out) << "kept, neighbours at " << cells << " cells";
+    if (must_leave_out && cells >= -0.3) {
+      EXPECT_TRUE(left_out) << "kept, neighbours at " << cells << " cells, cone " << gamma_j_deg
+                            << " deg";
     }
   }
-  EXPECT_GT(left_out_count, 0);
+  if (must_leave_out) {
+    EXPECT_GT(left_out_count, 0);
+  }
+}
+
+TEST(CoveredCones, LeavesOutAConeOnlyWhenItsFourNeighboursCoverIt) { SweepNeighbours(20.0); }
+
+TEST(CoveredCones, LeavesOutAnAntiConeOnlyWhenItsFourNeighboursCoverIt) {
+  // Wider than 90 deg (a point inside R + Ds), with neighbours from narrower than 90 deg to
+  // wider: a wide neighbour is not convex, and holds a slice of the cone only while the axes are
+  // closer than the cap the cone leaves free.
+  SweepNeighbours(91.0);
+  SweepNeighbours(120.0);
+  SweepNeighbours(175.0);
+  SweepNeighbours(178.5, false);
+  SweepNeighbours(179.5, false);
 }
 
 TEST(CoveredCones, RejectsACellSizeOutsideItsRange) {
