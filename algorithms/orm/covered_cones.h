@@ -15,22 +15,24 @@ namespace oabench::orm {
 // no direction to the union and no piece to its boundary.
 //
 // Why it pays: a 3 deg sector matrix puts a point in every sector of a wall, and neighbouring
-// sectors give cones 3 deg apart with nearly the same half-angle (10-90 deg), so most cones are
-// covered by the four around them. The boundary search costs per cone and per call (the raster
+// sectors give cones 3 deg apart with nearly the same half-angle, so most cones are covered by
+// the four around them (two in three in the closed rooms of issue 6's scenes). The boundary search costs per cone and per call (the raster
 // per cone and row, ArcOptimum and RefineCell per cone and circle or cell).
 //
 // The test (exact, with margins). Cone j (axis u_j, half-angle g_j) grown by kGrowRad is covered
 // by neighbours k shrunk by kShrinkRad when the arcs of its circle that lie inside them cover the
-// circle, each neighbour holding u_j and being convex (g_k <= pi / 2): each neighbour then holds
-// the whole pie slice of cone j over its arc (a slice is the union of the great-circle segments
-// from u_j to the arc's points, and a convex cap holding both ends of a segment holds the
-// segment). The circle is cut into 8 arcs of 45 deg in the frame (east, north) at u_j; an arc is
-// covered by a neighbour that holds both of its ends, provided the part of the circle outside
-// that neighbour (one connected arc, around the point farthest from it) is at least 45 deg long,
-// so that it cannot lie between the two ends. Every point of the grown cone then lies at least
-// kShrinkRad inside a neighbour, which is far above the raster's and ArcOptimum's rounding
-// (FastAcos's 7e-5 rad the largest): the union, its raster cells and its boundary are the same
-// without the covered cones.
+// circle and each neighbour holds u_j: each neighbour then holds the whole slice of cone j over
+// its arc (the union of the great-circle segments from the arc's points to u_j). A neighbour
+// narrower than 90 deg is convex, so it holds each segment whose ends it holds; a wider one has
+// a convex free cap around -u_k, and a segment runs away from -u_j, so from that cap too once
+// the axes are at most pi - (g_j + kGrowRad) apart (the radius of the cap j leaves free), which
+// is tested. The circle is cut into 8 arcs of 45 deg in the frame (east, north) at u_j, two per
+// neighbour (those beside its direction); an arc is held by a neighbour that holds both of its
+// ends, provided the part of the circle outside that neighbour (one connected arc, around the
+// point farthest from it) is at least 45 deg long, so that it cannot lie between the two ends.
+// Every point of the grown cone then lies at least kShrinkRad inside a neighbour, far above the
+// raster's and ArcOptimum's rounding (FastAcos's 7e-5 rad the largest): the union, its raster
+// cells and its boundary are the same without the covered cones.
 //
 // Which cones may cover which (so that no cone is left out on the strength of another left out
 // whose own covers are gone): levels of the neighbour grid's cells. Level 1: (row + column) odd,
