@@ -77,7 +77,9 @@ class DirectionSolver {
     // already): exact, only faster; off gives the plain per-row raster (tests compare the two).
     bool coarse_raster = true;
     // Leave out of the boundary search the cones found inside the union of their neighbours'
-    // cones (covered_cones.h): exact, only faster; off searches every cone (tests compare).
+    // cones (covered_cones.h): the union, the raster and ArcOptimum's answers are the same; the
+    // refinement then picks its nearest circles among the kept cones, which can move u_dom where
+    // more than 24 circles pass near a cell (tests/orm/covered_cones_test.cc compares on/off).
     bool drop_covered_cones = true;
     // The cell of the neighbour grid of that test: the sector size, so that each sector's point
     // lies in its sector's cell.

@@ -6,6 +6,14 @@ namespace oabench {
 
 namespace {
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+// The neighbour grid of the solver's covered-cone test takes the sector size: a sector's point
+// then lies in its sector's cell, and the 8 cells around hold the neighbouring sectors' points.
+orm::DirectionSolver::Options SolverOptions(double sector_size_rad) {
+  orm::DirectionSolver::Options options;
+  options.neighbour_cell_rad = sector_size_rad;
+  return options;
+}
 }  // namespace
 
 ParameterTable OrmAvoider::Parameters::Describe() {
@@ -26,16 +34,6 @@ ParameterTable OrmAvoider::Parameters::Describe() {
 }
 
 void OrmAvoider::Parameters::Validate() const { CheckParameterRanges(*this, "orm"); }
-
-namespace {
-// The neighbour grid of the solver's covered-cone test takes the sector size: a sector's point
-// then lies in its sector's cell, and the 8 cells around hold the neighbouring sectors' points.
-orm::DirectionSolver::Options SolverOptions(double sector_size_rad) {
-  orm::DirectionSolver::Options options;
-  options.neighbour_cell_rad = sector_size_rad;
-  return options;
-}
-}  // namespace
 
 OrmAvoider::OrmAvoider() : OrmAvoider(Parameters{}) {}
 

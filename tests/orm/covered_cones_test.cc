@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <random>
@@ -311,6 +312,65 @@ TEST(CoveredCones, LeavesOutAnAntiConeOnlyWhenItsFourNeighboursCoverIt) {
   SweepNeighbours(175.0);
   SweepNeighbours(178.5, false);
   SweepNeighbours(179.5, false);
+}
+
+// The angle between two unit vectors, robust near 0.
+double AngleRad(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+TEST(CoveredCones, TheSolverDecidesAsWithEveryConeInRoomScans) {
+  // The solver with and without the filter, on scans of rooms with a box, from seeded random
+  // places and targets: the filter keeps the union, so SD, the case and which subspaces hold u_t
+  // must agree; u_dom may differ where the refinement's 24 nearest circles differ (the filter
+  // leaves covered ones out), and must lie within 1 deg of the other's in nearly all subspaces.
+  DirectionSolver::Options without_options;
+  without_options.drop_covered_cones = false;
+  DirectionSolver with_filter;
+  DirectionSolver without_filter(without_options);
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int subspaces = 0;
+  int within_1_deg = 0;
+  int identical = 0;
+  const int scenes = oabench::testing::InputCountForThisBuild(100);
+  for (int scene = 0; scene < scenes; ++scene) {
+    // The robot somewhere in a 6 x 4 x 2.5 m room with one box; the scan in its frame.
+    // Up to 0.35 m from the walls: inside R + Ds of them, anti-cones and dense circles.
+    const Eigen::Vector3d robot(-2.65 + 5.3 * unit(rng), -1.65 + 3.3 * unit(rng),
+                                -0.85 + 1.7 * unit(rng));
+    const Eigen::Vector3d box(-2.0 + 4.0 * unit(rng), -1.2 + 2.4 * unit(rng), 0.0);
+    std::vector<testing::Box> room = {{{0, 0, -1.35}, {3.2, 2.2, 0.1}},
+                                      {{0, 0, 1.35}, {3.2, 2.2, 0.1}},
+                                      {{3.1, 0, 0}, {0.1, 2.2, 1.4}},
+                                      {{-3.1, 0, 0}, {0.1, 2.2, 1.4}},
+                                      {{0, 2.1, 0}, {3.2, 0.1, 1.4}},
+                                      {{0, -2.1, 0}, {3.2, 0.1, 1.4}},
+                                      {box, {0.3, 0.3, 0.8}}};
+    for (testing::Box& b : room) b.center_R -= robot;
+    std::vector<Eigen::Vector3d> points = testing::ScanBoxes(room);
+    const Eigen::Vector3d target_R =
+        Eigen::Vector3d(unit(rng) - 0.5, unit(rng) - 0.5, 0.3 * (unit(rng) - 0.5)).normalized() *
+        (1.0 + 3.0 * unit(rng));
+    DirectionSolution a, b;
+    with_filter.Solve(points, target_R, kRadiusM, kSecurityM, &a);
+    without_filter.Solve(points, target_R, kRadiusM, kSecurityM, &b);
+    EXPECT_EQ(a.free_directions_exist, b.free_directions_exist) << "scene " << scene;
+    EXPECT_EQ(a.case_number, b.case_number) << "scene " << scene;
+    for (int g = 0; g < 4; ++g) {
+      EXPECT_EQ(a.target_in_subspace_set[g], b.target_in_subspace_set[g]) << "scene " << scene;
+      EXPECT_EQ(a.boundary_empty[g], b.boundary_empty[g]) << "scene " << scene;
+      if (!a.has_points[g]) continue;
+      ++subspaces;
+      identical += a.u_dom[g] == b.u_dom[g];
+      within_1_deg += AngleRad(a.u_dom[g], b.u_dom[g]) <= kPi / 180.0;
+    }
+  }
+  std::printf(
+      "filter on / off over %d scenes: u_dom identical in %d of %d subspaces, within 1 deg "
+      "in %d\n",
+      scenes, identical, subspaces, within_1_deg);
+  EXPECT_GE(within_1_deg, 0.95 * subspaces);
 }
 
 TEST(CoveredCones, RejectsACellSizeOutsideItsRange) {
