@@ -136,6 +136,22 @@ TEST(CoveredCones, KeptConesCoverEveryLeftOutConeInARoomScan) {
       << left_out << " of " << cones.members.size();
 }
 
+TEST(CoveredCones, KeptConesCoverEveryLeftOutConeOnOtherSectorGrids) {
+  // Sector sizes the avoider accepts (0.5 to 30 deg): 7 deg gives an odd column count (51), where
+  // the wrap pairs cells of one parity and only the level check keeps covers from one level.
+  for (const double sector_deg : {5.0, 7.0, 20.0}) {
+    const double sector_rad = sector_deg * kPi / 180.0;
+    CoveredCones filter(sector_rad);
+    const Cones cones = MakeCones(testing::ScanBoxes(Room(), sector_rad), filter);
+    std::vector<int> kept;
+    filter.Filter(cones.constraints, cones.cells, cones.members, &kept);
+    const int left_out = ExpectKeptConesCoverTheLeftOut(cones, kept, "room, other grid");
+    if (sector_deg < 10.0) {
+      EXPECT_GT(left_out, 0) << sector_deg << " deg";
+    }
+  }
+}
+
 TEST(CoveredCones, KeptConesCoverEveryLeftOutConeWithPointsOffTheSectorCentres) {
   // Each point moved up to 1.4 deg off its ray (within its sector) and its range jittered, so
   // that neighbours lie at uneven distances and their half-angles differ.
@@ -144,7 +160,7 @@ TEST(CoveredCones, KeptConesCoverEveryLeftOutConeWithPointsOffTheSectorCentres) 
   std::uniform_real_distribution<double> range_factor(0.9, 1.1);
   CoveredCones filter(kSectorRad);
   int total_left_out = 0;
-  const int scenes = oabench::testing::InputCountForThisBuild(6);
+  const int scenes = std::max(2, oabench::testing::InputCountForThisBuild(6));
   for (int scene = 0; scene < scenes; ++scene) {
     std::vector<Eigen::Vector3d> points = testing::ScanBoxes(Room());
     for (Eigen::Vector3d& p : points) {
@@ -175,7 +191,7 @@ TEST(CoveredCones, KeptConesCoverEveryLeftOutConeWhenNeighboursDifferWidely) {
   const int rows = 120, columns = 61;
   int total_left_out = 0;
   int total = 0;
-  const int scenes = oabench::testing::InputCountForThisBuild(4);
+  const int scenes = std::max(2, oabench::testing::InputCountForThisBuild(4));
   for (int scene = 0; scene < scenes; ++scene) {
     std::vector<Eigen::Vector3d> points;
     // Smooth ranges in part of the scenes (mostly covered), rough in the others.
