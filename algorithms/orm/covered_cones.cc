@@ -55,9 +55,9 @@ CoveredCones::CoveredCones(double cell_rad) : inv_cell_rad_(1.0 / cell_rad) {
       for (int base = 0; base < kLevels; base += 2, r >>= 1, c >>= 1, scale <<= 1) {
         const int pattern = (r + c) & 1 ? 0 : (r & 1 ? 1 : -1);
         if (pattern < 0) continue;
-        level[row * cols_ + col] = base + 1 + pattern;
-        cells_[row * cols_ + col].pattern = pattern;
-        cells_[row * cols_ + col].scale = scale;
+        level[Cell(row, col)] = base + 1 + pattern;
+        cells_[Cell(row, col)].pattern = pattern;
+        cells_[Cell(row, col)].scale = scale;
         break;
       }
     }
@@ -67,16 +67,16 @@ CoveredCones::CoveredCones(double cell_rad) : inv_cell_rad_(1.0 / cell_rad) {
   for (int cell = 0; cell < cells; ++cell) {
     CellNeighbours& n = cells_[cell];
     if (n.pattern < 0) continue;
-    const int row = cell / cols_;
-    const int col = cell % cols_;
+    const int row = cell % rows_;
+    const int col = cell / rows_;
     for (int m = 0; m < 4; ++m) {
       const int r = row + n.scale * kOffsets[n.pattern][m][0];
       const int c = ((col + n.scale * kOffsets[n.pattern][m][1]) % cols_ + cols_) % cols_;
-      if (r < 0 || r >= rows_ || level[r * cols_ + c] <= level[cell]) {
+      if (r < 0 || r >= rows_ || level[Cell(r, c)] <= level[cell]) {
         n.pattern = -1;
         break;
       }
-      n.cells[m] = r * cols_ + c;
+      n.cells[m] = Cell(r, c);
     }
   }
 }

@@ -16,8 +16,9 @@ namespace oabench::orm {
 //
 // Why it pays: a 3 deg sector matrix puts a point in every sector of a wall, and neighbouring
 // sectors give cones 3 deg apart with nearly the same half-angle, so most cones are covered by
-// the four around them (two in three in the closed rooms of issue 6's scenes). The boundary search costs per cone and per call (the raster
-// per cone and row, ArcOptimum and RefineCell per cone and circle or cell).
+// the four around them (two in three in the closed rooms of issue 6's scenes). The boundary search
+// costs per cone and per call (the raster per cone and row, ArcOptimum and RefineCell per cone and
+// circle or cell).
 //
 // The test (exact, with margins). Cone j (axis u_j, half-angle g_j) grown by kGrowRad is covered
 // by neighbours k shrunk by kShrinkRad when the arcs of its circle that lie inside them cover the
@@ -56,14 +57,17 @@ class CoveredCones {
   // The grid cell of a unit direction with azimuth theta in [-pi, pi] and elevation psi in
   // [-pi / 2, pi / 2] (radians), rounded to the nearest cell centre (the sector matrix's sector
   // centres, theta = pi - i step, psi = pi / 2 - j step) by truncation of non-negative numbers.
+  // Cells are numbered as SectorMatrix numbers its sectors, Index(i, j) = i * columns + j (i the
+  // azimuth, j the elevation), so on a grid of the sector size a sector's index is its cell.
   int CellOf(double theta_rad, double psi_rad) const {
     constexpr double kPi = std::numbers::pi;
     const int row =
         std::min(static_cast<int>((kPi / 2 - psi_rad) * inv_cell_rad_ + 0.5), rows_ - 1);
     int col = static_cast<int>((kPi - theta_rad) * inv_cell_rad_ + 0.5);
     col = col >= cols_ ? col - cols_ : col;
-    return std::max(row, 0) * cols_ + std::clamp(col, 0, cols_ - 1);
+    return Cell(std::max(row, 0), std::clamp(col, 0, cols_ - 1));
   }
+  int cell_count() const { return rows_ * cols_; }
 
   // Fills `kept` with the members (indices into `constraints`, one subspace) that are not found
   // covered, in `members` order. cells[i] = CellOf(u_o of constraint i).
@@ -75,6 +79,9 @@ class CoveredCones {
   static constexpr double kShrinkRad = 2e-4;
 
  private:
+  // Row: elevation (0 at psi = pi / 2); column: azimuth (0 at theta = pi).
+  int Cell(int row, int col) const { return col * rows_ + row; }
+
   // Which neighbours may cover a cell's cone: pattern 0 the 4 cells beside, 1 the 4 diagonal,
   // -1 none (the cone is kept); scale cells away.
   struct CellNeighbours {

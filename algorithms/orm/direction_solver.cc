@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "algorithms/orm/direction_fast_math.h"
 #include "algorithms/orm/pseudo_angle.h"
@@ -1032,9 +1034,34 @@ Eigen::Vector3d DirectionSolver::LeastDepth(int g, const Eigen::Vector3d& r) {
   return v;
 }
 
+void DirectionSolver::SetSphericalCoordinates(int index) {
+  const Eigen::Vector3d& u = constraints_[index].u_o;
+  ConeData& cone = cones_[index];
+  cone.theta = fast_math::Atan2(u.y(), u.x());
+  cone.sin_psi = u.z();
+  cone.cos_psi = std::sqrt(std::max(0.0, 1.0 - u.z() * u.z()));
+  cone.psi = fast_math::Atan2(u.z(), std::sqrt(u.x() * u.x() + u.y() * u.y()));
+}
+
 void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
                             const Eigen::Vector3d& target_R, double radius_m,
-                            double security_distance_m, DirectionSolution* out) {
+                            double security_distance_m, DirectionSolution* out,
+                            std::span<const int> point_cells) {
+  const bool cells_given = !point_cells.empty();
+  if (cells_given) {
+    if (point_cells.size() != points_R.size()) {
+      throw std::invalid_argument("DirectionSolver::Solve: " + std::to_string(point_cells.size()) +
+                                  " point cells for " + std::to_string(points_R.size()) +
+                                  " points");
+    }
+    for (int cell : point_cells) {
+      if (cell < 0 || cell >= covered_cones_.cell_count()) {
+        throw std::invalid_argument("DirectionSolver::Solve: point cell " + std::to_string(cell) +
+                                    " outside [0, " + std::to_string(covered_cones_.cell_count()) +
+                                    ")");
+      }
+    }
+  }
   const Eigen::Vector3d u_t = TargetDirection(target_R);
   planes_ = SubspacePlanes::FromTarget(u_t);
   if (constraints_.size() < points_R.size()) {
@@ -1055,7 +1082,8 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
   const double k = radius_m + security_distance_m;
   const double far_d2 = k > 0.0 ? k * k : std::numeric_limits<double>::infinity();
   int n = 0;
-  for (const Eigen::Vector3d& p : points_R) {
+  for (size_t point = 0; point < points_R.size(); ++point) {
+    const Eigen::Vector3d& p = points_R[point];
     MotionConstraint& c = constraints_[n];
     const double d2 = p.squaredNorm();
     bool done = false;
@@ -1082,17 +1110,17 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
       continue;
     }
     ConeData& cone = cones_[n];
-    cone.theta = fast_math::Atan2(c.u_o.y(), c.u_o.x());
-    cone.sin_psi = c.u_o.z();
-    cone.cos_psi = std::sqrt(std::max(0.0, 1.0 - c.u_o.z() * c.u_o.z()));
-    cone.psi =
-        fast_math::Atan2(c.u_o.z(), std::sqrt(c.u_o.x() * c.u_o.x() + c.u_o.y() * c.u_o.y()));
+    if (cells_given) {
+      cone_cell_[n] = point_cells[point];
+    } else {
+      SetSphericalCoordinates(n);
+      cone_cell_[n] = covered_cones_.CellOf(cone.theta, cone.psi);
+    }
     // cos(gamma +- near) by the sum formulas: no trigonometry per point.
     cone.cos_near_lo =
         c.gamma_rad + near >= kPi ? -2.0 : c.cos_gamma * cos_near - c.sin_gamma * sin_near;
     cone.cos_near_hi =
         c.gamma_rad - near <= 0.0 ? 2.0 : c.cos_gamma * cos_near + c.sin_gamma * sin_near;
-    cone_cell_[n] = covered_cones_.CellOf(cone.theta, cone.psi);
     members_[c.subspace].push_back(n);
     ++n;
   }
@@ -1129,6 +1157,10 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
       covered_cones_.Filter(constraints(), cone_cell_, members_[g], &boundary_members_[g]);
     } else {
       boundary_members_[g] = members_[g];
+    }
+    // With the cells given, only the cones the raster takes need their coordinates.
+    if (cells_given) {
+      for (int index : boundary_members_[g]) SetSphericalCoordinates(index);
     }
     Rasterise(g);
     BuildHull(g, u_t);

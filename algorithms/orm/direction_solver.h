@@ -91,8 +91,13 @@ class DirectionSolver {
 
   // points_R: obstacle points in the robot frame (non-finite ones and ones at the centre are
   // skipped and counted). target_R: the target point (goal or sub goal), robot frame.
+  // point_cells: empty, or per point its cell of the covered-cone test's grid (CoveredCones::
+  // CellOf), e.g. SectorMatrix::occupied_sectors() when neighbour_cell_rad is the sector size;
+  // then only the kept cones get their spherical coordinates. Throws std::invalid_argument when
+  // it is neither empty nor one valid cell per point.
   void Solve(std::span<const Eigen::Vector3d> points_R, const Eigen::Vector3d& target_R,
-             double radius_m, double security_distance_m, DirectionSolution* out);
+             double radius_m, double security_distance_m, DirectionSolution* out,
+             std::span<const int> point_cells = {});
 
   const Options& options() const { return options_; }
   // Cones of the last Solve() that shape the subspace unions: every cone, less the contained
@@ -166,6 +171,8 @@ class DirectionSolver {
   Eigen::Vector3d LeastDepth(int subspace, const Eigen::Vector3d& reference);
   double Depth(int subspace, const Eigen::Vector3d& v, std::span<const int> cones) const;
   Eigen::Vector3d CellDirection(int row, int col) const { return cell_dir_[row * cols_ + col]; }
+  // The azimuth and elevation of constraint `index`'s axis, for the raster.
+  void SetSphericalCoordinates(int index);
 
   Options options_;
   int rows_ = 0;

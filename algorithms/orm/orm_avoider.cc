@@ -74,8 +74,9 @@ void OrmAvoider::DoStep(const AvoiderInput& input, AvoiderOutput* output) {
     previous_target_W_ = input.position_W + input.R_WR * selection_.target_R;
     previous_kind_ = selection_.kind;
   }
+  // The solver's neighbour grid is the sector grid: each point's sector is its cell.
   solver_.Solve(sectors_.points(), selection_.target_R, radius_m, parameters_.security_distance,
-                &solution_);
+                &solution_, sectors_.occupied_sectors());
   output->direction_R = solution_.direction_R;
   if (selection_.kind == orm::TargetKind::kNoneReachable) {
     output->status = AvoiderStatus::kNoReachableTarget;

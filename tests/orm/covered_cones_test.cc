@@ -20,6 +20,7 @@
 
 #include "algorithms/orm/direction_solver.h"
 #include "algorithms/orm/motion_constraints.h"
+#include "algorithms/orm/sector_matrix.h"
 #include "tests/instrumented_build.h"
 #include "tests/orm/synthetic_scan.h"
 
@@ -387,6 +388,41 @@ TEST(CoveredCones, TheSolverDecidesAsWithEveryConeInRoomScans) {
       "in %d\n",
       scenes, identical, subspaces, within_1_deg);
   EXPECT_GE(within_1_deg, 0.95 * subspaces);
+}
+
+TEST(CoveredCones, SectorIndicesAsCellsGiveTheSameSolutionAsCellsFromTheDirections) {
+  // The avoider passes each point's sector index as its cell (SectorMatrix numbers sectors as
+  // CoveredCones numbers cells); the solver then computes spherical coordinates for the kept
+  // cones only. Same answers to the last bit as with cells computed from the directions.
+  SectorMatrix sectors(kSectorRad);
+  DirectionSolver given, computed;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int scene = 0; scene < std::max(2, oabench::testing::InputCountForThisBuild(20)); ++scene) {
+    std::vector<testing::Box> room = Room();
+    const Eigen::Vector3d shift(unit(rng) - 0.5, unit(rng) - 0.5, 0.3 * (unit(rng) - 0.5));
+    for (testing::Box& b : room) b.center_R -= shift;
+    sectors.Build(testing::ScanBoxes(room));
+    const Eigen::Vector3d target_R(2.0, 4.0 * (unit(rng) - 0.5), unit(rng) - 0.5);
+    DirectionSolution a, b;
+    given.Solve(sectors.points(), target_R, kRadiusM, kSecurityM, &a, sectors.occupied_sectors());
+    computed.Solve(sectors.points(), target_R, kRadiusM, kSecurityM, &b);
+    EXPECT_EQ(a.case_number, b.case_number) << "scene " << scene;
+    EXPECT_EQ(a.direction_R, b.direction_R) << "scene " << scene;
+    for (int g = 0; g < 4; ++g) EXPECT_EQ(a.u_dom[g], b.u_dom[g]) << "scene " << scene;
+  }
+}
+
+TEST(CoveredCones, TheSolverRejectsPointCellsThatDoNotFit) {
+  DirectionSolver solver;
+  DirectionSolution out;
+  const std::vector<Eigen::Vector3d> points = {{1, 0, 0}, {0, 1, 0}};
+  const std::vector<int> one = {0};
+  EXPECT_THROW(solver.Solve(points, Eigen::Vector3d(2, 0, 0), kRadiusM, kSecurityM, &out, one),
+               std::invalid_argument);
+  const std::vector<int> outside = {0, 120 * 61};
+  EXPECT_THROW(solver.Solve(points, Eigen::Vector3d(2, 0, 0), kRadiusM, kSecurityM, &out, outside),
+               std::invalid_argument);
 }
 
 TEST(CoveredCones, RejectsACellSizeOutsideItsRange) {
