@@ -85,7 +85,7 @@ template <int kPattern>
 bool CoveredCones::CoveredBy(std::span<const MotionConstraint> constraints, int index,
                              const CellNeighbours& neighbours) const {
   const MotionConstraint& j = constraints[index];
-  // Wide cones are not convex, and at the poles the frame (east, north) is not defined.
+  // At the poles the frame (east, north) is not defined.
   const double x = j.u_o.x(), y = j.u_o.y(), z = j.u_o.z();
   const double h2 = x * x + y * y;
   if (!(h2 > 1e-12)) return false;
@@ -106,7 +106,9 @@ bool CoveredCones::CoveredBy(std::span<const MotionConstraint> constraints, int 
     const double d = j.u_o.dot(k.u_o);
     if (!(d > inner)) return false;
     // A wide k (not convex) holds a slice of j when the angle between the axes is at most pi -
-    // (g_j + grow), the radius of the cap j leaves free: d >= cos of it = -A.
+    // (g_j + grow), the radius of the cap j leaves free: d >= cos of it = -A. (Along a slice's
+    // radius the distance to k's free cap is then smallest at one of its ends, the circle or
+    // u_j, both tested.)
     if (k.gamma_rad > kPi / 2 && !(d >= -a)) return false;
     const double t_x = (x * k.u_o.y() - y * k.u_o.x()) * inv_h;                      // . east
     const double t_y = h * k.u_o.z() - z * (x * k.u_o.x() + y * k.u_o.y()) * inv_h;  // . north
