@@ -187,6 +187,13 @@ void BM_AvoiderStep(benchmark::State& state) {
   });
   state.counters["case"] = avoider.solution().case_number;
   state.counters["tunnel_checks"] = avoider.selection().tunnel_checks;
+  // Cones the boundary search kept, of all (algorithms/orm/README.md, "Covered cones").
+  int cones = 0, kept_cones = 0;
+  for (int g = 0; g < 4; ++g) {
+    cones += avoider.solution().point_count[g];
+    kept_cones += avoider.solution().boundary_cone_count[g];
+  }
+  state.counters["kept_cones"] = cones > 0 ? static_cast<double>(kept_cones) / cones : 0.0;
   state.SetComplexityN(static_cast<int64_t>(points.size()));
 }
 BENCHMARK(BM_AvoiderStep)->Apply(RawAndScan);

@@ -58,15 +58,22 @@ void BM_OrmStepClosedScene(benchmark::State& state, std::string source) {
   AvoiderOutput output;
   size_t next = 0;
   double tunnel_checks = 0.0;
+  double cones = 0.0, kept_cones = 0.0;
   for (auto _ : state) {
     avoider.Step(inputs[next].input, &output);
     benchmark::DoNotOptimize(output.direction_R.data());
     tunnel_checks += avoider.selection().tunnel_checks;
+    for (int g = 0; g < 4; ++g) {
+      cones += avoider.solution().point_count[g];
+      kept_cones += avoider.solution().boundary_cone_count[g];
+    }
     next = (next + 1) % inputs.size();
   }
   state.counters["steps_kept"] = static_cast<double>(inputs.size());
   state.counters["tunnel_checks"] =
       benchmark::Counter(tunnel_checks, benchmark::Counter::kAvgIterations);
+  // The share of the cones the boundary search keeps (algorithms/orm/README.md, "Covered cones").
+  state.counters["kept_cones"] = cones > 0.0 ? kept_cones / cones : 0.0;
 }
 // One benchmark per closed scene, seed 0: BM_OrmStepClosedScene/forest, /room, /pillar_maze.
 [[maybe_unused]] const bool kRegistered = [] {

@@ -48,6 +48,7 @@ CoveredCones::CoveredCones(double cell_rad) : inv_cell_rad_(1.0 / cell_rad) {
   // Level 1: (row + column) odd, the 4 cells beside; level 2: row and column odd, the 4 cells
   // diagonal; then the same on the cells with row and column even, at twice the distance.
   std::vector<int> level(cells, kLevels + 1);
+  std::vector<int> scale_of(cells, 1);  // the distance to a cell's covers, in cells
   cells_.assign(cells, CellNeighbours{});
   for (int row = 0; row < rows_; ++row) {
     for (int col = 0; col < cols_; ++col) {
@@ -57,7 +58,7 @@ CoveredCones::CoveredCones(double cell_rad) : inv_cell_rad_(1.0 / cell_rad) {
         if (pattern < 0) continue;
         level[Cell(row, col)] = base + 1 + pattern;
         cells_[Cell(row, col)].pattern = pattern;
-        cells_[Cell(row, col)].scale = scale;
+        scale_of[Cell(row, col)] = scale;
         break;
       }
     }
@@ -70,8 +71,8 @@ CoveredCones::CoveredCones(double cell_rad) : inv_cell_rad_(1.0 / cell_rad) {
     const int row = cell % rows_;
     const int col = cell / rows_;
     for (int m = 0; m < 4; ++m) {
-      const int r = row + n.scale * kOffsets[n.pattern][m][0];
-      const int c = ((col + n.scale * kOffsets[n.pattern][m][1]) % cols_ + cols_) % cols_;
+      const int r = row + scale_of[cell] * kOffsets[n.pattern][m][0];
+      const int c = ((col + scale_of[cell] * kOffsets[n.pattern][m][1]) % cols_ + cols_) % cols_;
       if (r < 0 || r >= rows_ || level[Cell(r, c)] <= level[cell]) {
         n.pattern = -1;
         break;

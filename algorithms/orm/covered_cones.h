@@ -82,11 +82,10 @@ class CoveredCones {
   // Row: elevation (0 at psi = pi / 2); column: azimuth (0 at theta = pi).
   int Cell(int row, int col) const { return col * rows_ + row; }
 
-  // Which neighbours may cover a cell's cone: pattern 0 the 4 cells beside, 1 the 4 diagonal,
-  // -1 none (the cone is kept); scale cells away.
+  // Which neighbours may cover a cell's cone: pattern 0 the 4 cells beside, 1 the 4 diagonal
+  // (at the level's distance), -1 none (the cone is kept).
   struct CellNeighbours {
     int pattern = -1;
-    int scale = 1;
     int cells[4] = {0, 0, 0, 0};  // counter-clockwise from east (0) or north-east (1)
   };
   static constexpr int kLevels = 4;

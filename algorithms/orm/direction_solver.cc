@@ -1129,6 +1129,7 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
   int in_count = 0;
   for (int g = 0; g < 4; ++g) {
     out->point_count[g] = static_cast<int>(members_[g].size());
+    out->boundary_cone_count[g] = 0;
     out->has_points[g] = !members_[g].empty();
     out->boundary_empty[g] = false;
     out->u_dom[g] = u_t;
@@ -1158,6 +1159,7 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
     } else {
       boundary_members_[g] = members_[g];
     }
+    out->boundary_cone_count[g] = static_cast<int>(boundary_members_[g].size());
     // With the cells given, only the cones the raster takes need their coordinates.
     if (cells_given) {
       for (int index : boundary_members_[g]) SetSphericalCoordinates(index);

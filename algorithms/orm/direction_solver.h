@@ -30,6 +30,9 @@ struct DirectionSolution {
   std::array<bool, 4> target_in_subspace_set = {false, false, false, false};
   std::array<bool, 4> boundary_empty = {false, false, false, false};
   std::array<int, 4> point_count = {0, 0, 0, 0};
+  // Cones the boundary search kept per subspace (the others lie inside their neighbours' union:
+  // covered_cones.h); 0 where the subspace was not searched.
+  std::array<int, 4> boundary_cone_count = {0, 0, 0, 0};
   int used_points = 0;     // points that gave a constraint
   int skipped_points = 0;  // non-finite points and points at the centre
 };

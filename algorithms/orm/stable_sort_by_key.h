@@ -2,11 +2,11 @@
 
 // A stable sort by a double key for the ORM's hot loops: ArcOptimum sorts the (start key, index)
 // pairs of hundreds of arc intervals per call in closed scenes (where std::sort's mispredicted
-// compares took 5-13% of an episode's time), and the tunnel check a cluster's points by angle. Least-significant-digit radix
-// passes over the top 32 bits of an order-preserving integer image of the key, then one insertion
-// pass on the full key to order what those bits left tied. The result is std::stable_sort's by `<`
-// on the key: ties keep their input order (std::sort leaves it unspecified). No allocation once
-// `scratch` and the caller's vector have reached their size.
+// compares took 5-13% of an episode's time), and the tunnel check a cluster's points by angle.
+// Least-significant-digit radix passes over the top 32 bits of an order-preserving integer image
+// of the key, then one insertion pass on the full key to order what those bits left tied. The
+// result is std::stable_sort's by `<` on the key: ties keep their input order (std::sort leaves
+// it unspecified). No allocation once `scratch` and the caller's vector have reached their size.
 
 #include <array>
 #include <bit>
