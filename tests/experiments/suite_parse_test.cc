@@ -1,7 +1,9 @@
 // Suite files: what they expand to, and how their mistakes are reported.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "algorithms/input_error.h"
 #include "experiments/suite.h"
@@ -132,6 +134,38 @@ TEST(SuiteParse, ErrorsNameFileLineColumnAndKey) {
 
 // time_limit_factor: the limit fits each scene (k x reference time, floored), an entry's own
 // setting comes before the suite's, and an unsolvable scene (no reference time) falls through.
+// The example of experiments/suites/README.md is a suite that loads (it once named a scene file
+// that does not exist, listed one BARN world twice, and set both time limits), and it expands to
+// what its comments say.
+TEST(SuiteParse, TheReadmeExampleLoadsAndExpandsAsItsCommentsSay) {
+  const std::string readme = std::string(OABENCH_SOURCE_DIR) + "/experiments/suites/README.md";
+  std::ifstream in(readme);
+  ASSERT_TRUE(in) << readme;
+  std::stringstream yaml;
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!inside && line == "```yaml") {
+      inside = true;
+    } else if (inside && line == "```") {
+      break;
+    } else if (inside) {
+      yaml << line << "\n";
+    }
+  }
+  ASSERT_FALSE(yaml.str().empty()) << "no ```yaml block in " << readme;
+  // Named as if it lay in the source folder, so that its scene paths resolve there.
+  const Suite suite = ParseSuite(yaml.str(), std::string(OABENCH_SOURCE_DIR) + "/example.yaml");
+  EXPECT_EQ(suite.name, "example");
+  ASSERT_TRUE(suite.time_limit_factor.has_value());
+  EXPECT_EQ(*suite.time_limit_factor, 4.0);
+  EXPECT_FALSE(suite.time_limit_s.has_value());
+  // wall, sim1, forest seeds 0..49, room 3, BARN 0, 6, ..., 294, BARN 17 and 19.
+  EXPECT_EQ(suite.scenes.size(), 1u + 1u + 50u + 1u + 50u + 1u + 1u);
+  EXPECT_EQ(suite.avoiders.size(), 2u);
+  EXPECT_EQ(suite.variants.size(), 2u);
+  EXPECT_EQ(ExpandSuite(suite).size(), suite.scenes.size() * 2 * 2);
+}
+
 TEST(SuiteTimeLimit, FactorScalesTheReferenceTimeAndEntriesComeFirst) {
   const auto dir = SuiteTempDir();
   WriteSmallScenes(dir);
