@@ -9,6 +9,7 @@
 #include "algorithms/input_error.h"
 #include "environments/collision_world.h"
 #include "environments/yaml_fields.h"
+#include "tests/markdown_blocks.h"
 
 namespace oabench {
 namespace {
@@ -41,6 +42,15 @@ const T& ShapeOf(const Scene& scene, std::size_t i) {
   return std::get<T>(scene.obstacles.at(i).shape);
 }
 
+// The example at the top of scenes/README.md is a scene that loads (placed in scenes/examples/,
+// beside the mesh it names), with every obstacle kind it shows.
+TEST(SceneLoaderTest, TheReadmeExampleLoads) {
+  const std::string readme = kSourceDir + "/scenes/README.md";
+  const std::string yaml = testing::FirstYamlBlock(readme);
+  const Scene scene = ParseScene(yaml, kSourceDir + "/scenes/examples/example.yaml");
+  EXPECT_EQ(scene.name, "u-trap-example");
+  EXPECT_EQ(scene.obstacles.size(), 5u);
+}
 TEST(SceneLoaderTest, EveryShapeParsesToItsValues) {
   const Scene scene = ParseScene(Base("obstacles:\n"
                                       "  - box: { center: [4, 0, 1.5], size: [0.2, 4, 3], "

@@ -1,13 +1,12 @@
 // Suite files: what they expand to, and how their mistakes are reported.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "algorithms/input_error.h"
 #include "experiments/suite.h"
 #include "tests/experiments/suite_test_support.h"
+#include "tests/markdown_blocks.h"
 
 namespace oabench {
 namespace {
@@ -139,22 +138,9 @@ TEST(SuiteParse, ErrorsNameFileLineColumnAndKey) {
 // what its comments say.
 TEST(SuiteParse, TheReadmeExampleLoadsAndExpandsAsItsCommentsSay) {
   const std::string readme = std::string(OABENCH_SOURCE_DIR) + "/experiments/suites/README.md";
-  std::ifstream in(readme);
-  ASSERT_TRUE(in) << readme;
-  std::stringstream yaml;
-  bool inside = false;
-  for (std::string line; std::getline(in, line);) {
-    if (!inside && line == "```yaml") {
-      inside = true;
-    } else if (inside && line == "```") {
-      break;
-    } else if (inside) {
-      yaml << line << "\n";
-    }
-  }
-  ASSERT_FALSE(yaml.str().empty()) << "no ```yaml block in " << readme;
+  const std::string yaml = testing::FirstYamlBlock(readme);
   // Named as if it lay in the source folder, so that its scene paths resolve there.
-  const Suite suite = ParseSuite(yaml.str(), std::string(OABENCH_SOURCE_DIR) + "/example.yaml");
+  const Suite suite = ParseSuite(yaml, std::string(OABENCH_SOURCE_DIR) + "/example.yaml");
   EXPECT_EQ(suite.name, "example");
   ASSERT_TRUE(suite.time_limit_factor.has_value());
   EXPECT_EQ(*suite.time_limit_factor, 4.0);
