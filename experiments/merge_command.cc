@@ -57,6 +57,7 @@ int RunMergeCommand(std::vector<std::string> arguments) {
   // Everything is read and checked before anything is written.
   std::vector<CsvRow> rows;
   EpisodesHeader first;
+  std::string digest, digest_input;  // the first input that recorded a suite digest
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     EpisodesFile file = ReadEpisodesFile(inputs[i] + "/episodes.csv");
     if (file.dropped_truncated || file.dropped_malformed > 0) {
@@ -70,6 +71,19 @@ int RunMergeCommand(std::vector<std::string> arguments) {
                        std::to_string(file.header.episodes) + " episodes), expected '" +
                        first.suite + "' (" + std::to_string(first.episodes) + " episodes) like " +
                        inputs[0]);
+    }
+    // Shards of one suite edited in between (a seed, a parameter, a scene file) share keys but
+    // not episodes.
+    const std::string& own = file.header.suite_digest;
+    if (!own.empty() && digest.empty()) {
+      digest = own;
+      digest_input = inputs[i];
+    } else if (!own.empty() && own != digest) {
+      throw InputError(inputs[i] + "/episodes.csv: expected rows of the suite definition that " +
+                       digest_input + " holds (suite_digest " + digest + "), got suite_digest " +
+                       own +
+                       ": the suite's seed, scenes, avoiders, parameters, sensor variants or time "
+                       "limits changed between the runs");
     }
     for (CsvRow& row : file.rows) rows.push_back(std::move(row));
   }
@@ -103,6 +117,7 @@ int RunMergeCommand(std::vector<std::string> arguments) {
   EpisodesHeader header =
       MakeEpisodesHeader(first.suite, first.suite_file, first.episodes,
                          rows.size() == first.episodes ? "all" : "merged (incomplete)");
+  header.suite_digest = digest;
   WriteEpisodesFile(*out_dir + "/episodes.csv", header, rows);
   if (rows.size() != first.episodes) {
     std::cerr << "warning: " << rows.size() << " of " << first.episodes

@@ -1,6 +1,7 @@
 #include "experiments/suite.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -18,8 +19,10 @@ namespace {
 using Fields = YamlReader::Fields;
 
 // Ids end up in episode keys, CSV cells and file names.
+// Ids name folders and files: "." and ".." (any id of dots only) would name the folder itself or
+// its parent.
 bool IsPlainId(const std::string& id) {
-  if (id.empty()) return false;
+  if (id.find_first_not_of('.') == std::string::npos) return false;
   for (const char c : id) {
     const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
                     c == '_' || c == '-' || c == '.';
@@ -278,7 +281,8 @@ SuiteAvoider ParseAvoider(const YamlReader& reader, const YAML::Node& node,
       avoider.id = reader.Text(*n, fields.Child("id"));
       if (!IsPlainId(avoider.id)) {
         reader.Fail(*n, fields.Child("id"),
-                    "expected letters, digits, '_', '-' or '.', got " + YamlReader::Describe(*n));
+                    "expected letters, digits, '_', '-' or '.' (not only dots), got " +
+                        YamlReader::Describe(*n));
       }
     }
     if (const YAML::Node* n = fields.Find("parameters")) {
@@ -303,7 +307,8 @@ SensorVariant ParseVariant(const YamlReader& reader, const YAML::Node& node,
   variant.name = reader.Text(name, fields.Child("name"));
   if (!IsPlainId(variant.name)) {
     reader.Fail(name, fields.Child("name"),
-                "expected letters, digits, '_', '-' or '.', got " + YamlReader::Describe(name));
+                "expected letters, digits, '_', '-' or '.' (not only dots), got " +
+                    YamlReader::Describe(name));
   }
   if (const YAML::Node* n = fields.Find("noise_stddev")) {
     variant.noise_stddev_m =
@@ -347,8 +352,8 @@ Suite Parse(const YamlReader& reader, const YAML::Node& root) {
   suite.name = reader.Text(name, "name");
   if (!IsPlainId(suite.name)) {
     reader.Fail(name, "name",
-                "expected letters, digits, '_', '-' or '.' (it names the output "
-                "folder), got " +
+                "expected letters, digits, '_', '-' or '.' (not only dots: it names the "
+                "output folder), got " +
                     YamlReader::Describe(name));
   }
   if (const YAML::Node* n = fields.Find("seed")) {
@@ -421,6 +426,31 @@ std::uint64_t SplitMix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ULL;
+
+// FNV-1a 64 of `bytes`, continuing from `hash`.
+std::uint64_t Fnv1a(std::string_view bytes, std::uint64_t hash = kFnvOffset) {
+  for (const char c : bytes) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
+// Numbers exactly (17 significant digits), absent ones as "-".
+std::string Exact(std::optional<double> value) {
+  if (!value) return "-";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.17g", *value);
+  return text;
+}
+
+std::string Assignments(const ParameterAssignments& assignments) {
+  std::string text;
+  for (const auto& [key, value] : assignments) text += key + "=" + value + ";";
+  return text;
+}
+
 }  // namespace
 
 Suite ParseSuite(const std::string& text, const std::string& file) {
@@ -472,12 +502,46 @@ std::vector<SuiteEpisode> ExpandSuite(const Suite& suite) {
   return episodes;
 }
 
-std::uint64_t EpisodeSeed(std::uint64_t suite_seed, std::string_view key) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a 64
-  for (const char c : key) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 0x100000001b3ULL;
+std::string SuiteDigest(const Suite& suite) {
+  // One line per item, fields separated by '|', so that no two suites give the same text.
+  std::string text = "seed " + std::to_string(suite.seed) + "|repetitions " +
+                     std::to_string(suite.repetitions) + "|time_limit " +
+                     Exact(suite.time_limit_s) + "|factor " + Exact(suite.time_limit_factor) +
+                     "|min " + Exact(suite.time_limit_min_s) + "|motion_law " +
+                     std::string(suite.motion_law ? ToString(*suite.motion_law) : "-") + "\n";
+  std::uint64_t file_bytes = kFnvOffset;
+  for (const SuiteScene& scene : suite.scenes) {
+    const SceneSource& source = scene.source;
+    text += "scene " + scene.id + "|" + std::to_string(static_cast<int>(source.kind)) + "|" +
+            source.generator + "|" + std::to_string(source.seed) + "|" +
+            Assignments(source.parameters) + "|" + std::to_string(source.barn_world) + "|" +
+            Exact(scene.time_limit_s) + "|" + Exact(scene.time_limit_factor) + "\n";
+    if (source.kind == SceneSource::Kind::kFile) {
+      // An edited scene file gives other episodes under the same key. An unreadable one adds
+      // nothing here: building the scene reports it.
+      std::ifstream in(source.file, std::ios::binary);
+      std::ostringstream bytes;
+      bytes << in.rdbuf();
+      file_bytes = Fnv1a(bytes.str(), file_bytes);
+    }
   }
+  for (const SuiteAvoider& avoider : suite.avoiders) {
+    text +=
+        "avoider " + avoider.id + "|" + avoider.type + "|" + Assignments(avoider.parameters) + "\n";
+  }
+  for (const SensorVariant& variant : suite.variants) {
+    text += "variant " + variant.name + "|" + Exact(variant.noise_stddev_m) + "|" +
+            Exact(variant.dropout_probability) + "|" + Exact(variant.resolution_deg) + "|" +
+            Exact(variant.range_m) + "\n";
+  }
+  char digest[17];
+  std::snprintf(digest, sizeof(digest), "%016llx",
+                static_cast<unsigned long long>(Fnv1a(text, file_bytes)));
+  return digest;
+}
+
+std::uint64_t EpisodeSeed(std::uint64_t suite_seed, std::string_view key) {
+  const std::uint64_t hash = Fnv1a(key);
   // Kept below 2^53 so that the seed survives a round trip through JSON and spreadsheets.
   return SplitMix64(hash ^ SplitMix64(suite_seed)) >> 11;
 }

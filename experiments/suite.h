@@ -83,6 +83,13 @@ struct SuiteEpisode {
 // episodes share a world. The same suite always expands to the same list.
 std::vector<SuiteEpisode> ExpandSuite(const Suite& suite);
 
+// A fingerprint of everything in the suite that decides its episodes' rows: the seed, the
+// repetitions, the time-limit rules, the motion law, every scene entry (a scene file's bytes
+// included), every avoider with its parameters and every sensor variant; not its name, output
+// folder, traces flag or published figures. 16 hex digits (FNV-1a 64). `oabench run --resume` and
+// `oabench merge` refuse to join rows of suites whose fingerprints differ.
+std::string SuiteDigest(const Suite& suite);
+
 // The episode's seed from the suite seed and the episode key (a stable 64-bit hash: FNV-1a of
 // the key mixed with the suite seed by splitmix64), so that it depends on neither the thread nor
 // the order nor which other episodes run.

@@ -186,6 +186,7 @@ void WriteEpisodesHeader(const EpisodesHeader& header, std::ostream& out) {
       << "# date: " << header.date << "\n"
       << "# episodes: " << header.episodes << "\n"
       << "# shard: " << header.shard << "\n"
+      << "# suite_digest: " << header.suite_digest << "\n"
       << "# timing_columns: ";
   for (std::size_t i = 0; i < kTimingColumns.size(); ++i) {
     out << (i > 0 ? "," : "") << kTimingColumns[i];
@@ -224,6 +225,7 @@ EpisodesFile ReadEpisodesFile(const std::string& path) {
       if (key == "date") file.header.date = value;
       if (key == "episodes") file.header.episodes = std::strtoull(value.c_str(), nullptr, 10);
       if (key == "shard") file.header.shard = value;
+      if (key == "suite_digest") file.header.suite_digest = value;
       continue;
     }
     std::optional<CsvRow> cells = ParseCsvLine(line);

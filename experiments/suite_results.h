@@ -38,6 +38,8 @@ struct EpisodesHeader {
   std::string date;          // UTC, ISO 8601
   std::size_t episodes = 0;  // in the whole (unsharded) suite
   std::string shard;         // "I/N", "all", or "merged"
+  // SuiteDigest() of the suite that ran; "" in files written before it was recorded.
+  std::string suite_digest;
 };
 // The comment lines and the header row.
 void WriteEpisodesHeader(const EpisodesHeader& header, std::ostream& out);

@@ -366,8 +366,9 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
 
   std::error_code error;
   const std::string csv_path = options.out_dir + "/episodes.csv";
-  const EpisodesHeader header =
+  EpisodesHeader header =
       MakeEpisodesHeader(suite.name, suite.file, episodes.size(), ShardText(options));
+  header.suite_digest = SuiteDigest(suite);
 
   // The rows already there (--resume): kept, and their keys not run again.
   std::map<std::string, std::size_t> index_of_key;
@@ -378,6 +379,22 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
     if (!existing.header.suite.empty() && existing.header.suite != suite.name) {
       throw InputError(csv_path + ": holds suite '" + existing.header.suite + "', not '" +
                        suite.name + "'; choose another --out");
+    }
+    // Rows of another definition of the suite (an edited seed, parameter, scene file, sensor
+    // variant or time limit) have the same keys but are other episodes.
+    if (!existing.header.suite_digest.empty() &&
+        existing.header.suite_digest != header.suite_digest) {
+      throw InputError(
+          csv_path + ": --resume: expected the suite that wrote these rows (suite_digest " +
+          existing.header.suite_digest + "), got one that differs (" + header.suite_digest +
+          "): its seed, scenes, avoiders, parameters, sensor variants or time limits "
+          "changed; run without --resume (the earlier results are moved aside) or "
+          "choose another --out");
+    }
+    if (!existing.header.shard.empty() && existing.header.shard != header.shard) {
+      throw InputError(csv_path + ": --resume: expected the shard of the run being resumed (" +
+                       existing.header.shard + "), got " + header.shard +
+                       "; join shards with `oabench merge`");
     }
     for (CsvRow& row : existing.rows) {
       const auto it = index_of_key.find(Cell(row, "key"));

@@ -120,6 +120,47 @@ TEST(SuiteRunner, ResumeRunsOnlyTheMissingRows) {
   EXPECT_EQ(DataLines(ReadText(dir / "partial" / "episodes.csv")).size(), 16u);
 }
 
+// Rows of an edited suite have the same keys but are other episodes: --resume refuses to join
+// them, and the shard of a resumed run must be the one it had; the rows stay as they were.
+TEST(SuiteRunner, ResumeRefusesAnEditedSuiteAndAnotherShard) {
+  const auto dir = SuiteTempDir();
+  const Suite suite = SmallSuite(dir);
+  RunSmall(suite, dir / "out", 2, false, 0, 2);
+  const std::string before = ReadText(dir / "out" / "episodes.csv");
+  EXPECT_NE(before.find("# suite_digest: " + SuiteDigest(suite) + "\n"), std::string::npos);
+  Suite reseeded = suite;
+  reseeded.seed = 8;
+  Suite retuned = suite;
+  retuned.avoiders[1].parameters = {{"repulsive_gain", "0.02"}};
+  Suite revaried = suite;
+  revaried.variants[1].noise_stddev_m = 0.06;
+  for (const Suite* edited : {&reseeded, &retuned, &revaried}) {
+    EXPECT_NE(SuiteDigest(*edited), SuiteDigest(suite));
+    try {
+      RunSmall(*edited, dir / "out", 2, /*resume=*/true, 0, 2);
+      ADD_FAILURE() << "resumed rows of another suite definition";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("suite_digest"), std::string::npos) << e.what();
+    }
+  }
+  try {
+    RunSmall(suite, dir / "out", 2, /*resume=*/true, 1, 2);
+    ADD_FAILURE() << "resumed shard 0/2 as shard 1/2";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected the shard of the run being resumed (0/2)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(ReadText(dir / "out" / "episodes.csv"), before);
+  // The same suite, loaded again from its file, resumes.
+  EXPECT_EQ(SuiteDigest(LoadSuite((dir / "suite.yaml").string())), SuiteDigest(suite));
+  EXPECT_EQ(RunSmall(suite, dir / "out", 2, /*resume=*/true, 0, 2).ran, 0u);
+  // An edited scene file changes the digest too (it is read when the digest is taken).
+  const std::string unedited = SuiteDigest(suite);
+  WriteText(dir / "open.yaml", ReadText(dir / "open.yaml") + "# edited\n");
+  EXPECT_NE(SuiteDigest(suite), unedited);
+}
+
 TEST(SuiteRunner, TruncatedLastLineIsDroppedAndRunAgain) {
   const auto dir = SuiteTempDir();
   const Suite suite = SmallSuite(dir);
@@ -176,6 +217,23 @@ TEST(SuiteRunner, ShardsMergeIntoTheUnshardedRun) {
   const std::string merged = ReadText(dir / "merged" / "episodes.csv");
   EXPECT_EQ(merged.find("\nepisode,"), merged.rfind("\nepisode,"));
   EXPECT_TRUE(std::filesystem::exists(dir / "merged" / "summary.md"));
+}
+
+TEST(SuiteRunner, MergeRefusesShardsOfDifferentSuiteDefinitions) {
+  const auto dir = SuiteTempDir();
+  const Suite suite = SmallSuite(dir);
+  Suite reseeded = suite;
+  reseeded.seed = 8;
+  RunSmall(suite, dir / "shard0", 1, false, 0, 2);
+  RunSmall(reseeded, dir / "shard1", 1, false, 1, 2);
+  const BinaryRun merge =
+      RunBinary("merge " + (dir / "shard0").string() + " " + (dir / "shard1").string() + " --out " +
+                (dir / "merged").string() + " --no-plots");
+  EXPECT_EQ(merge.exit_code, 2) << merge.out;
+  EXPECT_NE(merge.out.find("shard1/episodes.csv: expected rows of the suite definition that"),
+            std::string::npos)
+      << merge.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "merged"));
 }
 
 // An avoider whose Step() throws on its third step: a real failure, as a broken plug-in would.
