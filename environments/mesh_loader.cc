@@ -5,6 +5,7 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <sstream>
 
 #include "algorithms/input_error.h"
 
@@ -37,7 +38,16 @@ MeshShape LoadMesh(const std::string& path, double scale, const SourceMark& wher
     const int offset = static_cast<int>(mesh.vertices_B.size());
     for (unsigned v = 0; v < part->mNumVertices; ++v) {
       const aiVector3D& p = part->mVertices[v];
-      mesh.vertices_B.emplace_back(scale * p.x, scale * p.y, scale * p.z);
+      const Eigen::Vector3d vertex_B(scale * p.x, scale * p.y, scale * p.z);
+      // assimp reads "nan" and "1e999" as numbers; such a vertex would poison every distance
+      // query (clearance 0 without a collision) instead of failing here.
+      if (!vertex_B.allFinite()) {
+        std::ostringstream where_it_is;
+        where_it_is << "(" << p.x << ", " << p.y << ", " << p.z << ")";
+        if (scale != 1.0) where_it_is << " times scale " << scale;
+        throw fail("expected finite vertex coordinates, got a vertex at " + where_it_is.str());
+      }
+      mesh.vertices_B.push_back(vertex_B);
     }
     for (unsigned f = 0; f < part->mNumFaces; ++f) {
       const aiFace& face = part->mFaces[f];

@@ -163,6 +163,11 @@ class YamlReader {
     if (!(value > 0.0)) Fail(node, key, "expected a number > 0, got " + Describe(node));
     return value;
   }
+  double NonNegative(const YAML::Node& node, const std::string& key) const {
+    const double value = Number(node, key);
+    if (!(value >= 0.0)) Fail(node, key, "expected a number >= 0, got " + Describe(node));
+    return value;
+  }
   double InRange(const YAML::Node& node, const std::string& key, const NumberRange& range) const {
     const double value = Number(node, key);
     if (!range.Contains(value)) {
@@ -196,13 +201,23 @@ class YamlReader {
     return flag == "true";
   }
 
-  // Parses `text` as YAML; a syntax error fails with its place and key "(yaml)".
+  // Parses `text` as YAML; a syntax error fails with its place and key "(yaml)". A file holds
+  // one document: a second one (after `---`) would otherwise be ignored without a word, and a
+  // user who appended a scene or suite there would believe it ran.
   YAML::Node Load(const std::string& text) const {
+    std::vector<YAML::Node> documents;
     try {
-      return YAML::Load(text);
+      documents = YAML::LoadAll(text);
     } catch (const YAML::Exception& e) {
       Fail(MarkOf(e.mark), "(yaml)", "expected valid YAML, got a syntax error: " + e.msg);
     }
+    for (std::size_t i = 1; i < documents.size(); ++i) {
+      if (!documents[i].IsNull()) {
+        Fail(documents[i], "(document)",
+             "expected one YAML document, got a second one (after '---') here");
+      }
+    }
+    return documents.empty() ? YAML::Node() : documents.front();
   }
 
  private:

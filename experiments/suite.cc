@@ -127,6 +127,7 @@ void CheckGeneratorValues(const YamlReader& reader, const YAML::Node& node, cons
 
 void AddScene(const YamlReader& reader, const YAML::Node& node, const std::string& key,
               SuiteScene scene, std::vector<SuiteScene>* scenes, std::set<std::string>* seen) {
+  scene.place = ToString(reader.MarkOf(node)) + ": " + key;
   if (!seen->insert(scene.id).second) {
     reader.Fail(node, key, "expected each scene once, got '" + scene.id + "' twice");
   }
@@ -176,7 +177,17 @@ std::vector<long long> ParseRange(const YamlReader& reader, const YAML::Node& no
 void ParseSceneEntry(const YamlReader& reader, const YAML::Node& node, const std::string& key,
                      std::vector<SuiteScene>* scenes, std::set<std::string>* seen) {
   if (node.IsScalar()) {
-    ParseFileScene(reader, node, key, reader.Text(node, key), SuiteScene{}, scenes, seen);
+    const std::string text = reader.Text(node, key);
+    // "gen:..." and "barn:N" stand for a scene here as everywhere (scenes/README.md).
+    if (text.rfind("gen:", 0) == 0 || text.rfind("barn:", 0) == 0) {
+      SuiteScene scene;
+      scene.source = CheckedSource(reader, node, key, text);
+      scene.id = scene.source.Id();
+      scene.family = scene.source.Family();
+      AddScene(reader, node, key, std::move(scene), scenes, seen);
+      return;
+    }
+    ParseFileScene(reader, node, key, text, SuiteScene{}, scenes, seen);
     return;
   }
   const Fields fields(reader, node, key,
@@ -404,7 +415,7 @@ Suite Parse(const YamlReader& reader, const YAML::Node& root) {
     suite.time_limit_factor = reader.Positive(*n, "time_limit_factor");
   }
   if (const YAML::Node* n = fields.Find("time_limit_min")) {
-    suite.time_limit_min_s = reader.Positive(*n, "time_limit_min");
+    suite.time_limit_min_s = reader.NonNegative(*n, "time_limit_min");
   }
   if (const YAML::Node* n = fields.Find("motion_law")) {
     try {

@@ -17,6 +17,9 @@ struct SuiteScene {
   SceneSource source;  // for files, `source.file` is the resolved path that is loaded
   std::string id;      // stable episode-key part: the path as written, "barn/17", "forest/seed=3"
   std::string family;  // SceneSource::Family()
+  // "file:line:column: key" of the entry that named it ("" when built in code): a generator's
+  // or BARN world's build errors (a parameter conflict, a missing BARN folder) get this place.
+  std::string place;
   std::optional<double> time_limit_s;  // this entry's `time_limit`, over the suite's
   // This entry's `time_limit_factor` k: time limit = k x reference time (see TimeLimitRule).
   std::optional<double> time_limit_factor;

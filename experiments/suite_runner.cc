@@ -428,7 +428,15 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
   for (const std::size_t i : todo) {
     const std::size_t s = episodes[i].scene;
     if (scenes[s]) continue;
-    scenes[s] = BuildScene(suite.scenes[s].source);  // its errors name the scene already
+    const SuiteScene& entry = suite.scenes[s];
+    try {
+      scenes[s] = BuildScene(entry.source);
+    } catch (const InputError& e) {
+      // A scene file's errors name their place in it; a generator's or BARN world's name only
+      // the scene, so they get the suite entry's place.
+      if (entry.source.kind == SceneSource::Kind::kFile || entry.place.empty()) throw;
+      throw InputError(entry.place + ": " + e.what());
+    }
   }
   // Every sensor variant must give each of its scenes a sensor with rays.
   for (const std::size_t i : todo) {

@@ -83,6 +83,37 @@ TEST(SuiteParse, OneTypeTwiceNeedsTwoIds) {
       << message;
 }
 
+// "gen:..." and "barn:N" stand for scenes in a suite's list as on the command line
+// (scenes/README.md), and a time_limit_min of 0 (its default) may be written out.
+TEST(SuiteParse, SceneTextsStandForScenesAndTheMinimumTimeLimitMayBeZero) {
+  const auto dir = SuiteTempDir();
+  WriteSmallScenes(dir);
+  const Suite suite = ParseIn(dir,
+                              "name: texts\ntime_limit_factor: 3\ntime_limit_min: 0\n"
+                              "scenes:\n  - open.yaml\n  - gen:forest:seed=4:density=0.2\n"
+                              "  - barn:7\navoiders: [straight]\n");
+  ASSERT_EQ(suite.scenes.size(), 3u);
+  EXPECT_EQ(suite.scenes[1].id, "forest/seed=4,density=0.2");
+  EXPECT_EQ(suite.scenes[1].family, "forest");
+  EXPECT_EQ(suite.scenes[2].id, "barn/7");
+  EXPECT_EQ(suite.time_limit_min_s, 0.0);
+  // Each entry knows its place, for the errors of building it.
+  EXPECT_NE(suite.scenes[1].place.find("suite.yaml:6:5: scenes[1]"), std::string::npos)
+      << suite.scenes[1].place;
+  // A mistake in such a text is reported at its place; the same scene twice is refused.
+  EXPECT_NE(ErrorOf(dir, "name: t\nscenes: [gen:nope]\navoiders: [straight]\n")
+                .find("suite.yaml:2:10: scenes[0]: "),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(dir, "name: t\nscenes: [barn:7, {barn: 7}]\navoiders: [straight]\n")
+                .find("expected each scene once"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(dir,
+                    "name: t\ntime_limit_min: -1\nscenes: [open.yaml]\navoiders: "
+                    "[straight]\n")
+                .find("time_limit_min: expected a number >= 0"),
+            std::string::npos);
+}
+
 TEST(SuiteParse, ErrorsNameFileLineColumnAndKey) {
   const auto dir = SuiteTempDir();
   WriteSmallScenes(dir);
@@ -145,8 +176,8 @@ TEST(SuiteParse, TheReadmeExampleLoadsAndExpandsAsItsCommentsSay) {
   ASSERT_TRUE(suite.time_limit_factor.has_value());
   EXPECT_EQ(*suite.time_limit_factor, 4.0);
   EXPECT_FALSE(suite.time_limit_s.has_value());
-  // wall, sim1, forest seeds 0..49, room 3, BARN 0, 6, ..., 294, BARN 17 and 19.
-  EXPECT_EQ(suite.scenes.size(), 1u + 1u + 50u + 1u + 50u + 1u + 1u);
+  // wall, sim1, forest seeds 0..49, room 3, a bent tube, BARN 0, 6, ..., 294, BARN 17 and 19.
+  EXPECT_EQ(suite.scenes.size(), 1u + 1u + 50u + 1u + 1u + 50u + 1u + 1u);
   EXPECT_EQ(suite.avoiders.size(), 2u);
   EXPECT_EQ(suite.variants.size(), 2u);
   EXPECT_EQ(ExpandSuite(suite).size(), suite.scenes.size() * 2 * 2);
