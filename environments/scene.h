@@ -79,9 +79,20 @@ struct SensorSpecRanges {
   static constexpr NumberRange kDropout{0.0, false, 1.0, true};
 };
 
-// The accepted control period: long enough to be a period, short enough that the sub-step
-// count (period * speed / (R/4)) stays small.
-inline constexpr NumberRange kControlPeriodRange_s{0.0, true, 10.0, false};
+// The accepted control period: at least a millisecond (a period of 1e-300 s would make an
+// episode of any length never end), short enough that the sub-step count (period * speed /
+// (R/4)) stays small.
+inline constexpr NumberRange kControlPeriodRange_s{1e-3, false, 10.0, false};
+
+// Physical limits of a scene, far beyond any robot's, so that no computation on them overflows
+// (bounds of 1e308 m broke OMPL's state space; a speed of 1e300 m/s made the path infinite).
+// Every coordinate and length (positions, bounds, sizes, radii, the goal tolerance, Ds):
+inline constexpr double kMaxSceneLengthM = 1e6;
+inline constexpr NumberRange kLengthRange_m{0.0, true, kMaxSceneLengthM, false};
+inline constexpr NumberRange kSpeedRange_mps{0.0, true, 1e3, false};
+inline constexpr NumberRange kTurnRateRange_radps{0.0, true, 1e3, false};
+// Simulated time: about 11.6 days.
+inline constexpr NumberRange kTimeLimitRange_s{0.0, true, 1e6, false};
 
 // The simulated range sensor. Optional `sensor:` section of a scene.
 struct SensorSpec {

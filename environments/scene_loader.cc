@@ -42,6 +42,10 @@ class Parser : public YamlReader {
     Eigen::Vector3d v;
     for (int i = 0; i < 3; ++i) {
       v[i] = Number(node[i], key + "[" + std::to_string(i) + "]");
+      if (!(std::abs(v[i]) <= kMaxSceneLengthM)) {
+        Fail(node[i], key + "[" + std::to_string(i) + "]",
+             "expected a number in [-1e6, 1e6] (scenes are bounded), got " + Describe(node[i]));
+      }
     }
     return v;
   }
@@ -83,13 +87,13 @@ class Parser : public YamlReader {
 void Parser::ParseRobot(const YAML::Node& node, Scene* scene) const {
   const Fields fields(*this, node, "robot", {"radius", "max_speed", "max_turn_rate"});
   if (const YAML::Node* n = fields.Find("radius")) {
-    scene->robot_radius_m = Positive(*n, "robot.radius");
+    scene->robot_radius_m = InRange(*n, "robot.radius", kLengthRange_m);
   }
   if (const YAML::Node* n = fields.Find("max_speed")) {
-    scene->motion.max_speed_mps = Positive(*n, "robot.max_speed");
+    scene->motion.max_speed_mps = InRange(*n, "robot.max_speed", kSpeedRange_mps);
   }
   if (const YAML::Node* n = fields.Find("max_turn_rate")) {
-    scene->motion.max_turn_rate_radps = Positive(*n, "robot.max_turn_rate");
+    scene->motion.max_turn_rate_radps = InRange(*n, "robot.max_turn_rate", kTurnRateRange_radps);
   }
 }
 
@@ -100,7 +104,7 @@ void Parser::ParseControl(const YAML::Node& node, Scene* scene) const {
     scene->control_period_s = InRange(*n, "control.period", kControlPeriodRange_s);
   }
   if (const YAML::Node* n = fields.Find("security_distance")) {
-    scene->motion.security_distance_m = Positive(*n, "control.security_distance");
+    scene->motion.security_distance_m = InRange(*n, "control.security_distance", kLengthRange_m);
   }
   if (const YAML::Node* n = fields.Find("motion_law")) {
     try {
@@ -224,7 +228,7 @@ void Parser::ParseGoal(const Fields& root, Scene* scene, bool* has_tolerance) co
   scene->goal_mark = MarkOf(position);
   *has_tolerance = false;
   if (const YAML::Node* n = fields.Find("tolerance")) {
-    scene->goal_tolerance_m = Positive(*n, "goal.tolerance");
+    scene->goal_tolerance_m = InRange(*n, "goal.tolerance", kLengthRange_m);
     *has_tolerance = true;
   }
 }
@@ -275,20 +279,21 @@ Obstacle Parser::ParseObstacle(const YAML::Node& node, const std::string& key) c
   } else if (kind == "sphere") {
     const Fields f(*this, body, path, {"center", "radius"});
     obstacle.X_WB.translation() = Vector(f.Required("center"), f.Child("center"));
-    obstacle.shape = SphereShape{Positive(f.Required("radius"), f.Child("radius"))};
+    obstacle.shape = SphereShape{InRange(f.Required("radius"), f.Child("radius"), kLengthRange_m)};
   } else if (kind == "cylinder") {
     const Fields f(*this, body, path, {"center", "radius", "height", "rpy_deg"});
     obstacle.X_WB.translation() = Vector(f.Required("center"), f.Child("center"));
     obstacle.X_WB.linear() = Rotation(f);
-    const double radius = Positive(f.Required("radius"), f.Child("radius"));
-    const double height = Positive(f.Required("height"), f.Child("height"));
+    const double radius = InRange(f.Required("radius"), f.Child("radius"), kLengthRange_m);
+    const double height = InRange(f.Required("height"), f.Child("height"), kLengthRange_m);
     obstacle.shape = CylinderShape{radius, height};
   } else {  // mesh
     const Fields f(*this, body, path, {"file", "scale", "position", "rpy_deg"});
     const YAML::Node& file_node = f.Required("file");
     const std::string name = Text(file_node, f.Child("file"));
     double scale = 1.0;
-    if (const YAML::Node* n = f.Find("scale")) scale = Positive(*n, f.Child("scale"));
+    if (const YAML::Node* n = f.Find("scale"))
+      scale = InRange(*n, f.Child("scale"), kLengthRange_m);
     if (const YAML::Node* n = f.Find("position")) {
       obstacle.X_WB.translation() = Vector(*n, f.Child("position"));
     }
@@ -341,7 +346,7 @@ Scene Parser::Parse(const YAML::Node& root) const {
   ParseGoal(fields, &scene, &has_tolerance);
   ParseBounds(fields, &scene);
   if (const YAML::Node* n = fields.Find("time_limit")) {
-    scene.time_limit_s = Positive(*n, "time_limit");
+    scene.time_limit_s = InRange(*n, "time_limit", kTimeLimitRange_s);
   }
   if (const YAML::Node* n = fields.Find("obstacles")) {
     // `obstacles:` with nothing after it is an empty list, not an error.

@@ -161,6 +161,11 @@ SceneSource ParseSceneSource(const std::string& text) {
                          "'; expected one of its parameters: seed, " + valid);
         }
         if (value.empty()) Fail(text, "parameter '" + key + "': expected a value");
+        // Twice would leave the last value in force under an id that names both.
+        for (const auto& [given, unused] : source.parameters) {
+          if (given == key)
+            Fail(text, "parameter '" + key + "': expected it at most once, got it twice");
+        }
         source.parameters.emplace_back(key, value);
       }
       if (comma == std::string::npos) break;

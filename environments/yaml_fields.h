@@ -163,11 +163,6 @@ class YamlReader {
     if (!(value > 0.0)) Fail(node, key, "expected a number > 0, got " + Describe(node));
     return value;
   }
-  double NonNegative(const YAML::Node& node, const std::string& key) const {
-    const double value = Number(node, key);
-    if (!(value >= 0.0)) Fail(node, key, "expected a number >= 0, got " + Describe(node));
-    return value;
-  }
   double InRange(const YAML::Node& node, const std::string& key, const NumberRange& range) const {
     const double value = Number(node, key);
     if (!range.Contains(value)) {

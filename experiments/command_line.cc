@@ -27,7 +27,11 @@ std::string ArgumentReader::Take() { return arguments_.at(next_++); }
 
 std::string ArgumentReader::TakeValue(std::string_view flag) {
   if (done()) Fail(std::string(flag) + ": expected a value after it, got the end of the line");
-  return Take();
+  // No flag takes an empty value: `--out ""` would quietly mean the default folder, `--trace ""`
+  // no file at all.
+  std::string value = Take();
+  if (value.empty()) Fail(std::string(flag) + ": expected a value after it, got an empty one");
+  return value;
 }
 
 double ArgumentReader::TakeDouble(std::string_view flag) {

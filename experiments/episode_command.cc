@@ -5,6 +5,7 @@
 
 #include "algorithms/input_error.h"
 #include "algorithms/registry.h"
+#include "environments/scene.h"
 #include "environments/scene_source.h"
 #include "experiments/atomic_file.h"
 #include "experiments/command_line.h"
@@ -90,7 +91,10 @@ int RunEpisodeCommand(std::vector<std::string> arguments) {
       }
     } else if (flag == "--time-limit") {
       options.time_limit_s = reader.TakeDouble(flag);
-      if (*options.time_limit_s <= 0.0) reader.Fail("--time-limit: expected a number > 0");
+      if (!kTimeLimitRange_s.Contains(*options.time_limit_s)) {
+        reader.Fail("--time-limit: expected a number of seconds in " +
+                    kTimeLimitRange_s.ToString());
+      }
     } else if (flag == "--no-slow-down") {
       options.slow_down = false;
     } else if (flag == "--json") {

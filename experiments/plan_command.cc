@@ -1,5 +1,6 @@
 // `oabench plan`: the OMPL reference path of a scene.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -122,6 +123,13 @@ int RunPlanCommand(std::vector<std::string> arguments) {
       settings.rrt_connect_attempts = static_cast<int>(attempts);
     } else if (flag == "--cache") {
       cache_folder = reader.TakeValue(flag);
+      // The cache would skip a folder it cannot use without a word; a user who named one asked
+      // for it.
+      std::error_code error;
+      if (std::filesystem::exists(*cache_folder, error) &&
+          !std::filesystem::is_directory(*cache_folder, error)) {
+        reader.Fail("--cache '" + *cache_folder + "': expected a folder, got a file");
+      }
     } else if (flag == "--no-cache") {
       use_cache = false;
     } else if (flag == "--json") {

@@ -9,6 +9,7 @@
 
 #include "algorithms/input_error.h"
 #include "algorithms/registry.h"
+#include "environments/scene.h"
 #include "experiments/atomic_file.h"
 #include "experiments/command_line.h"
 #include "experiments/commands.h"
@@ -66,6 +67,12 @@ Eigen::Vector3d ParseVector(const ArgumentReader& reader, std::string_view flag,
     const bool separator_ok = k < 2 ? (next < end && *next == ',') : next == end;
     if (ec != std::errc() || !std::isfinite(v[k]) || !separator_ok) {
       reader.Fail(std::string(flag) + ": expected three numbers X,Y,Z, got '" + text + "'");
+    }
+    if (!(std::abs(v[k]) <= kMaxSceneLengthM)) {
+      reader.Fail(std::string(flag) +
+                  ": expected three numbers in [-1e6, 1e6] (metres, as in a "
+                  "scene), got '" +
+                  text + "'");
     }
     p = next + 1;
   }
@@ -223,7 +230,9 @@ int RunStepCommand(std::vector<std::string> arguments) {
       goal_R = ParseVector(reader, flag, reader.TakeValue(flag));
     } else if (flag == "--radius") {
       radius_m = reader.TakeDouble(flag);
-      if (!(*radius_m > 0.0)) reader.Fail("--radius: expected a number > 0");
+      if (!kLengthRange_m.Contains(*radius_m)) {
+        reader.Fail("--radius: expected a number of metres in " + kLengthRange_m.ToString());
+      }
     } else if (flag == "--avoider") {
       avoider_name = reader.TakeValue(flag);
     } else if (flag == "--set") {
@@ -291,6 +300,10 @@ int RunStepCommand(std::vector<std::string> arguments) {
     if (!found) {
       throw InputError("--step " + std::to_string(*step_index) + ": recording '" + path + "' has " +
                        std::to_string(steps) + " steps (0.." + std::to_string(steps - 1) + ")");
+    }
+    // The rest is read too, so that a truncated or corrupt file is reported (as replay does)
+    // rather than answered from its intact beginning.
+    for (RecordedStep rest; recording.Next(&rest);) {
     }
     input = recorded.Input();
     context.step = recorded.index;

@@ -16,6 +16,10 @@ namespace oabench {
 
 namespace {
 
+// A factor on the reference time; its floor, like every time limit, within kTimeLimitRange_s.
+constexpr NumberRange kTimeLimitFactorRange{0.0, true, 1e3, false};
+constexpr NumberRange kTimeLimitMinRange_s{0.0, false, kTimeLimitRange_s.high, false};
+
 using Fields = YamlReader::Fields;
 
 // Ids end up in episode keys, CSV cells and file names.
@@ -195,13 +199,14 @@ void ParseSceneEntry(const YamlReader& reader, const YAML::Node& node, const std
                        "time_limit", "time_limit_factor"});
   SuiteScene base;
   if (const YAML::Node* n = fields.Find("time_limit")) {
-    base.time_limit_s = reader.Positive(*n, fields.Child("time_limit"));
+    base.time_limit_s = reader.InRange(*n, fields.Child("time_limit"), kTimeLimitRange_s);
   }
   if (const YAML::Node* n = fields.Find("time_limit_factor")) {
     if (base.time_limit_s) {
       reader.Fail(*n, fields.Child("time_limit_factor"), "expected time_limit or it, not both");
     }
-    base.time_limit_factor = reader.Positive(*n, fields.Child("time_limit_factor"));
+    base.time_limit_factor =
+        reader.InRange(*n, fields.Child("time_limit_factor"), kTimeLimitFactorRange);
   }
   if (const YAML::Node* n = fields.Find("published")) {
     const Fields published(reader, *n, fields.Child("published"),
@@ -407,15 +412,15 @@ Suite Parse(const YamlReader& reader, const YAML::Node& root) {
     suite.variants.push_back(SensorVariant{"default", {}, {}, {}, {}});
   }
   if (const YAML::Node* n = fields.Find("time_limit")) {
-    suite.time_limit_s = reader.Positive(*n, "time_limit");
+    suite.time_limit_s = reader.InRange(*n, "time_limit", kTimeLimitRange_s);
   }
   if (const YAML::Node* n = fields.Find("time_limit_factor")) {
     if (suite.time_limit_s)
       reader.Fail(*n, "time_limit_factor", "expected time_limit or it, not both");
-    suite.time_limit_factor = reader.Positive(*n, "time_limit_factor");
+    suite.time_limit_factor = reader.InRange(*n, "time_limit_factor", kTimeLimitFactorRange);
   }
   if (const YAML::Node* n = fields.Find("time_limit_min")) {
-    suite.time_limit_min_s = reader.NonNegative(*n, "time_limit_min");
+    suite.time_limit_min_s = reader.InRange(*n, "time_limit_min", kTimeLimitMinRange_s);
   }
   if (const YAML::Node* n = fields.Find("motion_law")) {
     try {
@@ -560,8 +565,10 @@ std::uint64_t EpisodeSeed(std::uint64_t suite_seed, std::string_view key) {
 std::optional<double> EpisodeTimeLimit(const Suite& suite, const SuiteScene& scene,
                                        std::optional<double> reference_time_s) {
   const bool have_reference = reference_time_s && *reference_time_s > 0.0;
+  // Within the scenes' own limit of simulated time, however long the reference path.
   const auto from_factor = [&](double factor) {
-    return std::max(suite.time_limit_min_s, factor * *reference_time_s);
+    return std::min(kTimeLimitRange_s.high,
+                    std::max(suite.time_limit_min_s, factor * *reference_time_s));
   };
   if (scene.time_limit_s) return scene.time_limit_s;
   if (scene.time_limit_factor && have_reference) return from_factor(*scene.time_limit_factor);

@@ -419,22 +419,24 @@ TEST(SceneLoaderErrorTest, NonPositiveSizes) {
   EXPECT_EQ(ErrorOf(Base("obstacles:\n  - box: { center: [4, 0, 1.5], size: [0.2, 0, 3] }\n")),
             "t.yaml:6:45: obstacles[0].box.size[1]: expected a number > 0, got '0'");
   EXPECT_EQ(ErrorOf(Base("obstacles:\n  - sphere: { center: [4, 3, 1.5], radius: -1 }\n")),
-            "t.yaml:6:44: obstacles[0].sphere.radius: expected a number > 0, got '-1'");
-  EXPECT_EQ(ErrorOf(Base("obstacles:\n"
-                         "  - cylinder: { center: [4, 3, 1.5], radius: 0.2, height: 0 }\n")),
-            "t.yaml:6:59: obstacles[0].cylinder.height: expected a number > 0, got '0'");
-  EXPECT_EQ(ErrorOf(Base("obstacles:\n  - mesh: { file: meshes/cube.obj, scale: 0 }\n"), kDataFile),
-            kDataFile + ":6:43: obstacles[0].mesh.scale: expected a number > 0, got '0'");
+            "t.yaml:6:44: obstacles[0].sphere.radius: expected a number in (0, 1000000], got '-1'");
+  EXPECT_EQ(
+      ErrorOf(Base("obstacles:\n"
+                   "  - cylinder: { center: [4, 3, 1.5], radius: 0.2, height: 0 }\n")),
+      "t.yaml:6:59: obstacles[0].cylinder.height: expected a number in (0, 1000000], got '0'");
+  EXPECT_EQ(
+      ErrorOf(Base("obstacles:\n  - mesh: { file: meshes/cube.obj, scale: 0 }\n"), kDataFile),
+      kDataFile + ":6:43: obstacles[0].mesh.scale: expected a number in (0, 1000000], got '0'");
   EXPECT_EQ(ErrorOf(Base("robot: { radius: 0 }\n")),
-            "t.yaml:5:18: robot.radius: expected a number > 0, got '0'");
+            "t.yaml:5:18: robot.radius: expected a number in (0, 1000000], got '0'");
   EXPECT_EQ(ErrorOf(Base("control: { period: -0.25 }\n")),
-            "t.yaml:5:20: control.period: expected a number in (0, 10], got '-0.25'");
+            "t.yaml:5:20: control.period: expected a number in [0.001, 10], got '-0.25'");
   EXPECT_EQ(ErrorOf(Base("time_limit: 0\n")),
-            "t.yaml:5:13: time_limit: expected a number > 0, got '0'");
+            "t.yaml:5:13: time_limit: expected a number in (0, 1000000], got '0'");
   EXPECT_EQ(ErrorOf("name: t\nstart: { position: [0, 0, 1.5] }\n"
                     "goal: { position: [8, 0, 1.5], tolerance: 0 }\n"
                     "bounds: { min: [-2, -6, 0], max: [12, 6, 4] }\n"),
-            "t.yaml:3:43: goal.tolerance: expected a number > 0, got '0'");
+            "t.yaml:3:43: goal.tolerance: expected a number in (0, 1000000], got '0'");
 }
 
 TEST(SceneLoaderErrorTest, BoundsMinNotBelowMax) {
@@ -534,8 +536,9 @@ TEST(SceneLoaderErrorTest, LoadSceneNamesTheFileInMessages) {
     LoadScene(path);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              path + ":7:42: obstacles[0].sphere.radius: expected a number > 0, got '-0.4'");
+    EXPECT_EQ(
+        std::string(e.what()),
+        path + ":7:42: obstacles[0].sphere.radius: expected a number in (0, 1000000], got '-0.4'");
   }
 }
 

@@ -127,6 +127,9 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
       {"episode /nonexistent.yaml --avoider straight", "/nonexistent.yaml"},
       {"episode " + wall + " --avoider straight --bogus", "got '--bogus'"},
       {"episode " + wall + " --avoider straight --trace /nonexistent/dir/t.csv", "does not exist"},
+      // An empty value is no value (it was an internal error for --trace).
+      {"episode " + wall + " --avoider straight --trace ''",
+       "--trace: expected a value after it, got an empty one"},
       {"frobnicate",
        "expected a command (list, episode, plan, run, merge, step, replay), got 'frobnicate'"},
   };
@@ -162,6 +165,8 @@ TEST(Cli, PlanRejectsBadInput) {
            {"plan " + wall + " --time -1", "--time"},
            {"plan", "scene"},
            {"plan gen:nosuch", "nosuch"},
+           {"plan " + wall + " --cache " + wall,
+            "--cache '" + wall + "': expected a folder, got a file"},
        }) {
     const CommandRun run = RunOabench(arguments);
     EXPECT_EQ(run.exit_code, 2) << arguments << "\n" << run.out;

@@ -228,6 +228,15 @@ TEST(StepReplay, BrokenRecordingsAreClearErrors) {
         }
       },
       InputError);
+  // `step --from` on the cut file is an error also for a step before the cut, and for a file
+  // that lacks only its last bytes (its end record).
+  std::filesystem::copy_file(path, dir / "tail.oarec");
+  std::filesystem::resize_file(dir / "tail.oarec", size - 8);
+  for (const char* cut_name : {"cut.oarec", "tail.oarec"}) {
+    const CommandRun step = RunOabench("step --from " + (dir / cut_name).string() + " --step 0");
+    EXPECT_EQ(step.exit_code, 2) << cut_name << "\n" << step.out;
+    EXPECT_NE(step.out.find("is truncated"), std::string::npos) << cut_name << "\n" << step.out;
+  }
   std::ofstream(dir / "text.oarec") << "not a recording\n";
   try {
     RecordingReader text((dir / "text.oarec").string());

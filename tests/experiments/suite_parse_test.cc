@@ -110,7 +110,7 @@ TEST(SuiteParse, SceneTextsStandForScenesAndTheMinimumTimeLimitMayBeZero) {
   EXPECT_NE(ErrorOf(dir,
                     "name: t\ntime_limit_min: -1\nscenes: [open.yaml]\navoiders: "
                     "[straight]\n")
-                .find("time_limit_min: expected a number >= 0"),
+                .find("time_limit_min: expected a number in [0, 1000000]"),
             std::string::npos);
 }
 
@@ -125,10 +125,10 @@ TEST(SuiteParse, ErrorsNameFileLineColumnAndKey) {
   const Case cases[] = {
       {base + "colour: red\n", "suite.yaml:4:1: colour: expected one of the keys"},
       {base + "repetitions: 0\n", "suite.yaml:4:14: repetitions: expected a whole number in [1"},
-      {base + "time_limit: -1\n", "suite.yaml:4:13: time_limit: expected a number > 0"},
+      {base + "time_limit: -1\n", "suite.yaml:4:13: time_limit: expected a number in (0, 1000000]"},
       {base + "motion_law: teleport\n", "motion_law: expected 'heading' or 'holonomic'"},
       {base + "time_limit_factor: 0\n",
-       "suite.yaml:4:20: time_limit_factor: expected a number > 0"},
+       "suite.yaml:4:20: time_limit_factor: expected a number in (0, 1000]"},
       {base + "time_limit: 5\ntime_limit_factor: 3\n",
        "suite.yaml:5:20: time_limit_factor: expected time_limit or it, not both"},
       {"name: s\nscenes:\n  - {file: open.yaml, time_limit: 5, time_limit_factor: 2}\n"
