@@ -16,6 +16,12 @@ namespace oabench {
 
 namespace {
 
+// The most values one seed or BARN range expands to, and the most episodes a suite may hold:
+// far beyond what 2 cores run in a year, and a typo (a seed range to 1e8) is caught before the
+// scenes fill the memory.
+constexpr long long kMaxRangeValues = 1000000;
+constexpr double kMaxSuiteEpisodes = 1e7;
+
 // A factor on the reference time; its floor, like every time limit, within kTimeLimitRange_s.
 constexpr NumberRange kTimeLimitFactorRange{0.0, true, 1e3, false};
 constexpr NumberRange kTimeLimitMinRange_s{0.0, false, kTimeLimitRange_s.high, false};
@@ -173,6 +179,13 @@ std::vector<long long> ParseRange(const YamlReader& reader, const YAML::Node& no
   const long long last = reader.Integer(node[1], key + "[1]", first, high);
   const long long step =
       node.size() == 3 ? reader.Integer(node[2], key + "[2]", 1, high - low + 1) : 1;
+  // A range of 1e8 seeds would fill the memory with scenes before anything ran.
+  const long long count = (last - first) / step + 1;
+  if (count > kMaxRangeValues) {
+    reader.Fail(node, key,
+                "expected at most " + std::to_string(kMaxRangeValues) + " values, got " +
+                    std::to_string(count));
+  }
   std::vector<long long> values;
   for (long long v = first; v <= last; v += step) values.push_back(v);
   return values;
@@ -432,6 +445,17 @@ Suite Parse(const YamlReader& reader, const YAML::Node& root) {
   }
   if (const YAML::Node* n = fields.Find("output")) suite.output_dir = reader.Text(*n, "output");
   if (const YAML::Node* n = fields.Find("traces")) suite.keep_traces = reader.Boolean(*n, "traces");
+  const double episodes = static_cast<double>(suite.scenes.size()) * suite.avoiders.size() *
+                          suite.variants.size() * suite.repetitions;
+  if (episodes > kMaxSuiteEpisodes) {
+    reader.Fail(fields.Required("scenes"), "scenes",
+                "expected a suite of at most 1e7 episodes (scenes x avoiders x sensor variants x "
+                "repetitions), got " +
+                    std::to_string(suite.scenes.size()) + " x " +
+                    std::to_string(suite.avoiders.size()) + " x " +
+                    std::to_string(suite.variants.size()) + " x " +
+                    std::to_string(suite.repetitions));
+  }
   return suite;
 }
 
