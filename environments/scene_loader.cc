@@ -14,6 +14,7 @@
 
 #include "algorithms/input_error.h"
 #include "environments/collision_world.h"
+#include "environments/file_problem.h"
 #include "environments/mesh_loader.h"
 #include "environments/range_sensor.h"
 #include "environments/yaml_fields.h"
@@ -304,14 +305,9 @@ Obstacle Parser::ParseObstacle(const YAML::Node& node, const std::string& key) c
       resolved = std::filesystem::path(file()).parent_path() / resolved;
     }
     const SourceMark where = MarkOf(file_node);
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(resolved, error)) {
+    if (const std::string problem = FileProblem(resolved); !problem.empty()) {
       Fail(where, f.Child("file"),
-           "expected an existing mesh file, got '" + resolved.string() + "' (not found)");
-    }
-    if (!std::ifstream(resolved).good()) {
-      Fail(where, f.Child("file"),
-           "expected a readable mesh file, got '" + resolved.string() + "' (cannot open)");
+           "expected a readable mesh file, got '" + resolved.string() + "' (" + problem + ")");
     }
     try {
       obstacle.shape = LoadMesh(resolved.string(), scale, where);
@@ -420,15 +416,11 @@ Scene ParseScene(const std::string& text, const std::string& file) {
 }
 
 Scene LoadScene(const std::string& path) {
-  std::error_code error;
-  std::ifstream in(path, std::ios::binary);
   // A folder opens as a stream on Linux and reads as nothing: say what it is instead.
-  if (std::filesystem::is_directory(path, error)) {
-    throw InputError(path + ":0:0: (file): expected a scene file, got a folder");
+  if (const std::string problem = FileProblem(path); !problem.empty()) {
+    throw InputError(path + ":0:0: (file): expected a readable scene file, but " + problem);
   }
-  if (!in) {
-    throw InputError(path + ":0:0: (file): expected a readable scene file, got none at this path");
-  }
+  std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
   return ParseScene(text.str(), path);

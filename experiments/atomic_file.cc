@@ -30,6 +30,20 @@ void CheckWritableFilePath(const std::string& path, const std::string& what) {
   }
 }
 
+void CreateResultsFolder(const std::string& dir, const std::string& what) {
+  namespace fs = std::filesystem;
+  const std::string expected = what + " '" + dir + "': expected a folder to write the results in, ";
+  std::error_code error;
+  if (fs::exists(dir, error) && !fs::is_directory(dir, error)) {
+    throw InputError(expected + "but it is a file");
+  }
+  fs::create_directories(dir, error);
+  if (!fs::is_directory(dir, error)) {
+    throw InputError(expected + "but it cannot be created (" + error.message() + ")");
+  }
+  if (::access(dir.c_str(), W_OK) != 0) throw InputError(expected + "but it is not writable");
+}
+
 void WriteFileAtomically(const std::string& path,
                          const std::function<void(std::ostream&)>& write_content) {
   // Unique per process and call, so two threads writing the same path never share a temporary.

@@ -26,4 +26,8 @@ int RemoveStaleTemporaries(const std::string& folder);
 // Throws InputError (naming `what` and the path) unless `path`'s folder exists and is writable.
 void CheckWritableFilePath(const std::string& path, const std::string& what);
 
+// Makes the results folder `dir` (and its parents) unless it exists; throws InputError naming
+// `what` (the flag) and the cause when it is a file, cannot be made, or is not writable.
+void CreateResultsFolder(const std::string& dir, const std::string& what);
+
 }  // namespace oabench

@@ -89,13 +89,8 @@ int RunMergeCommand(std::vector<std::string> arguments) {
   }
   rows = CanonicalRows(std::move(rows));
 
+  CreateResultsFolder(*out_dir, "--out");
   std::error_code error;
-  fs::create_directories(*out_dir, error);
-  if (!fs::is_directory(*out_dir, error)) {
-    throw InputError(
-        "--out '" + *out_dir +
-        "': expected a folder to write the results in, but it cannot be created (is it a file?)");
-  }
   // Traces and the scenes' geometry (for the plots), each file copied whole or not at all; the
   // temporaries of a killed run or merge are neither copied nor left behind.
   for (const char* sub : {"traces", "scenes"}) {

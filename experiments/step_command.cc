@@ -1,5 +1,6 @@
 // `oabench step`: one decision of an avoider, on a recorded step or on a point file, printed
 // (--json) and drawn (--plot).
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -35,8 +36,10 @@ that its memory (the ORM's kept sub goal, VFH's hysteresis and previous directio
 was, then step K. With the recorded avoider and parameters the answer is the recorded one, bit
 for bit; the output says whether it is.
 --points: obstacle points in the robot frame (x ahead, y left, z up; metres), one point a line
-as `x y z` or `x,y,z`; '#' starts a comment; an optional first line of column names. NaN and
-inf are allowed (dirty sensor data). The avoider starts fresh, at the origin, heading e_x.
+as three numbers separated by spaces, tabs, commas or semicolons (`x y z`, `x,y,z`); '#' starts
+a comment; an optional first line of three column names (each starting with a letter, as
+`x,y,z`). NaN and inf are allowed (dirty sensor data). The avoider starts fresh, at the origin,
+heading e_x.
 
 options:
   --from RECORDING      a recording (file, or folder that holds one)
@@ -126,11 +129,15 @@ std::vector<Eigen::Vector3d> ReadPointFile(const std::string& path) {
     const std::vector<Token> tokens = SplitPointLine(line);
     if (tokens.empty()) continue;
     const std::string where = path + ":" + std::to_string(line_number) + ":";
-    // The first line may name the columns (x,y,z): all of its fields are words.
+    // The first line may name the columns (x,y,z): three names, each starting with a letter. A
+    // line such as "1|2|3" is a mistyped point, reported below, not a header to skip.
     double scratch = 0.0;
-    bool all_words = true;
-    for (const Token& t : tokens) all_words &= !ParseNumber(t.text, &scratch);
-    if (!seen_data && all_words) {
+    bool names = tokens.size() == 3;
+    for (const Token& t : tokens) {
+      names &= std::isalpha(static_cast<unsigned char>(t.text[0])) != 0 &&
+               !ParseNumber(t.text, &scratch);
+    }
+    if (!seen_data && names) {
       seen_data = true;
       continue;
     }

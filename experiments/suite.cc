@@ -10,6 +10,8 @@
 
 #include "algorithms/input_error.h"
 #include "algorithms/registry.h"
+#include "environments/file_problem.h"
+#include "environments/fnv1a.h"
 #include "environments/yaml_fields.h"
 
 namespace oabench {
@@ -152,12 +154,21 @@ void ParseFileScene(const YamlReader& reader, const YAML::Node& node, const std:
                     const std::string& written, SuiteScene scene, std::vector<SuiteScene>* scenes,
                     std::set<std::string>* seen) {
   const std::string resolved = Resolve(written, reader.file());
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(resolved, error)) {
+  if (const std::string problem = FileProblem(resolved); !problem.empty()) {
     reader.Fail(node, key,
-                "expected an existing scene file (relative to the suite's folder or the current "
+                "expected a readable scene file (relative to the suite's folder or the current "
                 "one), got '" +
-                    written + "' (not found)");
+                    written + "' (" + problem + ")");
+  }
+  // "a.yaml", "./a.yaml" and its absolute path are one scene: run under three ids, its episodes
+  // would count three times in the tables.
+  std::error_code error;
+  // (The key cannot be an id: ids hold no line break.)
+  const std::string same_file =
+      "\nfile " + std::filesystem::weakly_canonical(resolved, error).string();
+  if (!seen->insert(same_file).second) {
+    reader.Fail(node, key,
+                "expected each scene once, got '" + written + "', a file an earlier entry names");
   }
   scene.source.kind = SceneSource::Kind::kFile;
   scene.source.file = resolved;
@@ -466,17 +477,6 @@ std::uint64_t SplitMix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ULL;
-
-// FNV-1a 64 of `bytes`, continuing from `hash`.
-std::uint64_t Fnv1a(std::string_view bytes, std::uint64_t hash = kFnvOffset) {
-  for (const char c : bytes) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
-}
-
 // Numbers exactly (17 significant digits), absent ones as "-".
 std::string Exact(std::optional<double> value) {
   if (!value) return "-";
@@ -504,14 +504,10 @@ Suite ParseSuite(const std::string& text, const std::string& file) {
 }
 
 Suite LoadSuite(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw InputError(path + ":0:0: (file): expected a suite file, got a folder");
+  if (const std::string problem = FileProblem(path); !problem.empty()) {
+    throw InputError(path + ":0:0: (file): expected a readable suite file, but " + problem);
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path + ":0:0: (file): expected a readable suite file, got none at this path");
-  }
   std::ostringstream text;
   text << in.rdbuf();
   return ParseSuite(text.str(), path);
@@ -549,7 +545,7 @@ std::string SuiteDigest(const Suite& suite) {
                      Exact(suite.time_limit_s) + "|factor " + Exact(suite.time_limit_factor) +
                      "|min " + Exact(suite.time_limit_min_s) + "|motion_law " +
                      std::string(suite.motion_law ? ToString(*suite.motion_law) : "-") + "\n";
-  std::uint64_t file_bytes = kFnvOffset;
+  std::uint64_t file_bytes = kFnv1aOffsetBasis;
   for (const SuiteScene& scene : suite.scenes) {
     const SceneSource& source = scene.source;
     text += "scene " + scene.id + "|" + std::to_string(static_cast<int>(source.kind)) + "|" +

@@ -475,12 +475,7 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
     std::cerr << "oabench run: earlier results in " << folder.string() << " moved to "
               << aside.string() << "\n";
   }
-  fs::create_directories(options.out_dir, error);
-  if (!fs::is_directory(options.out_dir, error)) {
-    throw InputError(
-        "--out '" + options.out_dir +
-        "': expected a folder to write the results in, but it cannot be created (is it a file?)");
-  }
+  CreateResultsFolder(options.out_dir, "--out");
   // Temporaries of a killed earlier run (the folder is being resumed or was just created).
   for (const char* sub : {"", "/traces", "/scenes"}) RemoveStaleTemporaries(options.out_dir + sub);
   // The file is rewritten with the kept rows (dropping a truncated line), then appended to.

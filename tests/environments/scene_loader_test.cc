@@ -481,11 +481,11 @@ TEST(SceneLoaderErrorTest, GoalInsideAnObstacle) {
 TEST(SceneLoaderErrorTest, MeshFileProblems) {
   const std::string dir = kSourceDir + "/tests/data/";
   EXPECT_EQ(ErrorOf(Base("obstacles:\n  - mesh: { file: meshes/nowhere.obj }\n"), kDataFile),
-            kDataFile + ":6:19: obstacles[0].mesh.file: expected an existing mesh file, got '" +
-                dir + "meshes/nowhere.obj' (not found)");
+            kDataFile + ":6:19: obstacles[0].mesh.file: expected a readable mesh file, got '" +
+                dir + "meshes/nowhere.obj' (it does not exist)");
   EXPECT_EQ(ErrorOf(Base("obstacles:\n  - mesh: { file: meshes }\n"), kDataFile),
-            kDataFile + ":6:19: obstacles[0].mesh.file: expected an existing mesh file, got '" +
-                dir + "meshes' (not found)");
+            kDataFile + ":6:19: obstacles[0].mesh.file: expected a readable mesh file, got '" +
+                dir + "meshes' (it is a folder)");
   const std::string garbage =
       ErrorOf(Base("obstacles:\n  - mesh: { file: meshes/garbage.stl }\n"), kDataFile);
   EXPECT_EQ(garbage.rfind(kDataFile + ":6:19: obstacles[0].mesh.file: mesh '" + dir +

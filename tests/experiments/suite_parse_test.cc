@@ -135,7 +135,7 @@ TEST(SuiteParse, ErrorsNameFileLineColumnAndKey) {
        "avoiders: [straight]\n",
        "scenes[0].time_limit_factor: expected time_limit or it, not both"},
       {"name: s\nscenes: [missing.yaml]\navoiders: [straight]\n",
-       "suite.yaml:2:10: scenes[0]: expected an existing scene file"},
+       "suite.yaml:2:10: scenes[0]: expected a readable scene file"},
       {"name: s\nscenes: [open.yaml]\navoiders: [teleporter]\n",
        "suite.yaml:3:12: avoiders[0]: unknown avoider 'teleporter'"},
       {"name: s\nscenes: [open.yaml]\navoiders:\n  - {type: orm, parameters: {nope: 1}}\n",
