@@ -31,7 +31,20 @@ std::string ArgumentReader::TakeValue(std::string_view flag) {
   // no file at all.
   std::string value = Take();
   if (value.empty()) Fail(std::string(flag) + ": expected a value after it, got an empty one");
+  if (flag != "--set" && !given_.emplace(flag).second) {
+    Fail(std::string(flag) + ": expected it at most once, got it twice");
+  }
   return value;
+}
+
+void ArgumentReader::TakeAssignment(std::string_view flag, ParameterAssignments* into) {
+  auto assignment = ParseAssignment(TakeValue(flag));
+  for (const auto& [key, unused] : *into) {
+    if (key == assignment.first) {
+      Fail(std::string(flag) + " " + key + ": expected each key once, got it twice");
+    }
+  }
+  into->push_back(std::move(assignment));
 }
 
 double ArgumentReader::TakeDouble(std::string_view flag) {

@@ -1,9 +1,12 @@
 #pragma once
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "algorithms/parameters.h"
 
 namespace oabench {
 
@@ -16,9 +19,13 @@ class ArgumentReader {
   bool done() const { return next_ >= arguments_.size(); }
   // The next argument, consumed.
   std::string Take();
-  // The value after `flag` (which was just taken); throws when missing.
+  // The value after `flag` (which was just taken); throws when missing or empty, and when the
+  // flag was given before (only --set repeats: a second --out would silently win).
   std::string TakeValue(std::string_view flag);
   double TakeDouble(std::string_view flag);
+  // The KEY=VALUE after `flag` (--set), appended to `into`; a key already there is an error (the
+  // second value would silently win).
+  void TakeAssignment(std::string_view flag, ParameterAssignments* into);
   std::uint64_t TakeUnsigned(std::string_view flag);
 
   // Throws an InputError for this command: "oabench COMMAND: MESSAGE (see oabench COMMAND --help)".
@@ -32,6 +39,7 @@ class ArgumentReader {
   std::string command_;
   std::vector<std::string> arguments_;
   size_t next_ = 0;
+  std::set<std::string, std::less<>> given_;  // the flags TakeValue() has read
 };
 
 }  // namespace oabench

@@ -79,7 +79,7 @@ int RunEpisodeCommand(std::vector<std::string> arguments) {
     } else if (flag == "--avoider") {
       avoider_name = reader.TakeValue(flag);
     } else if (flag == "--set") {
-      assignments.push_back(ParseAssignment(reader.TakeValue(flag)));
+      reader.TakeAssignment(flag, &assignments);
     } else if (flag == "--seed") {
       options.seed = reader.TakeUnsigned(flag);
     } else if (flag == "--motion-law") {

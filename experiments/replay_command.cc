@@ -95,7 +95,7 @@ int RunReplayCommand(std::vector<std::string> arguments) {
     } else if (flag == "--avoider") {
       avoider_name = reader.TakeValue(flag);
     } else if (flag == "--set") {
-      overrides.push_back(ParseAssignment(reader.TakeValue(flag)));
+      reader.TakeAssignment(flag, &overrides);
     } else if (!flag.empty() && flag[0] == '-') {
       reader.FailUnknownOption(flag);
     } else if (from) {

@@ -243,7 +243,7 @@ int RunStepCommand(std::vector<std::string> arguments) {
     } else if (flag == "--avoider") {
       avoider_name = reader.TakeValue(flag);
     } else if (flag == "--set") {
-      overrides.push_back(ParseAssignment(reader.TakeValue(flag)));
+      reader.TakeAssignment(flag, &overrides);
     } else if (flag == "--json") {
       json = true;
     } else if (flag == "--plot") {
