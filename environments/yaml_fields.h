@@ -24,7 +24,14 @@ class YamlReader {
   const std::string& file() const { return file_; }
 
   SourceMark MarkOf(const YAML::Node& node) const {
-    const YAML::Mark mark = node.Mark();
+    YAML::Mark mark = node.Mark();
+    // An empty value ("key:" and nothing after it) carries the mark of whatever comes next, often
+    // the start of the next line: its key's place is where the user looks.
+    if (node.IsNull()) {
+      for (const auto& [value, key_mark] : empty_value_keys_) {
+        if (value.is(node)) mark = key_mark;
+      }
+    }
     if (mark.is_null()) return {file_, 0, 0};
     return {file_, mark.line + 1, mark.column + 1};
   }
@@ -115,6 +122,8 @@ class YamlReader {
                             (name == key ? std::string("it") : Describe(key_node)) + " twice");
           }
         }
+        if (entry.second.IsNull())
+          reader.empty_value_keys_.emplace_back(entry.second, key_node.Mark());
         entries_.emplace_back(key, entry.second);
       }
     }
@@ -217,6 +226,9 @@ class YamlReader {
 
  private:
   std::string file_;
+  // The empty values Fields has seen, with their keys' marks (MarkOf). Filled while parsing
+  // through a const reader: a note on where things are, not part of what the reader reads.
+  mutable std::vector<std::pair<YAML::Node, YAML::Mark>> empty_value_keys_;
 };
 
 }  // namespace oabench
