@@ -25,6 +25,7 @@
 #include "experiments/scene_geometry_json.h"
 #include "experiments/suite_results.h"
 #include "experiments/trace_writer.h"
+#include "metrics/episode_trace.h"
 
 namespace oabench {
 
@@ -402,6 +403,19 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
         throw InputError(csv_path + ": holds episode '" + Cell(row, "key") +
                          "', which this suite does not have (was the suite edited?); choose "
                          "another --out");
+      }
+      // A row edited by hand (or by another tool) must still be a row this program writes: its
+      // outcome decides every rate in the summary.
+      const std::string& outcome = Cell(row, "outcome");
+      bool known = false;
+      for (const EpisodeOutcome o : {EpisodeOutcome::kSuccess, EpisodeOutcome::kCollision,
+                                     EpisodeOutcome::kTimeout, EpisodeOutcome::kError}) {
+        known = known || outcome == ToString(o);
+      }
+      if (!known) {
+        throw InputError(csv_path + ": holds episode '" + Cell(row, "key") + "' with outcome '" +
+                         outcome +
+                         "', expected success, collision, timeout or error; choose another --out");
       }
       kept.push_back(std::move(row));
     }

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include "algorithms/input_error.h"
@@ -152,6 +153,25 @@ TEST(SuiteRunner, ResumeRefusesAnEditedSuiteAndAnotherShard) {
         << e.what();
   }
   EXPECT_EQ(ReadText(dir / "out" / "episodes.csv"), before);
+  // A row whose outcome is no outcome (edited by hand) is refused, not counted.
+  {
+    std::vector<std::string> lines = DataLines(before);
+    ASSERT_FALSE(lines.empty());
+    std::optional<CsvRow> row = ParseCsvLine(lines[0].substr(0, lines[0].size() - 1));
+    ASSERT_TRUE(row.has_value());
+    (*row)[ColumnIndex("outcome")] = "bogus";
+    lines[0] = FormatCsvLine(*row);
+    std::string edited = HeadOf(before);
+    for (const std::string& line : lines) edited += line;
+    WriteText(dir / "out" / "episodes.csv", edited);
+    try {
+      RunSmall(suite, dir / "out", 2, /*resume=*/true, 0, 2);
+      ADD_FAILURE() << "resumed a row with outcome 'bogus'";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("with outcome 'bogus'"), std::string::npos) << e.what();
+    }
+    WriteText(dir / "out" / "episodes.csv", before);
+  }
   // The same suite, loaded again from its file, resumes.
   EXPECT_EQ(SuiteDigest(LoadSuite((dir / "suite.yaml").string())), SuiteDigest(suite));
   EXPECT_EQ(RunSmall(suite, dir / "out", 2, /*resume=*/true, 0, 2).ran, 0u);
