@@ -116,6 +116,10 @@ int RunReplayCommand(std::vector<std::string> arguments) {
     reader.Fail("--out '" + *out_path +
                 "': expected FILE.mp4, FILE.gif or a folder for the PNG "
                 "frames; it is a file");
+  } else if (!fs::exists(*out_path, error)) {
+    // replay.py makes the folder once every frame is drawn (so that bad input or an interrupted
+    // replay leaves none): its parent must be there to hold it.
+    CheckWritableFilePath(*out_path, "--out");
   }
 
   const std::string path = ResolveRecordingPath(*from);
@@ -139,12 +143,6 @@ int RunReplayCommand(std::vector<std::string> arguments) {
   const std::optional<Scene> scene = RebuildRecordedScene(header, &warning);
   if (!scene) std::cerr << "warning: " << warning << "\n";
 
-  // The frames' folder is made only now, with the recording, the avoider and the scene known
-  // to be good: bad input leaves nothing behind.
-  if (!video && !fs::exists(*out_path, error) && !fs::create_directories(*out_path, error)) {
-    throw InputError("--out '" + *out_path + "': cannot create the folder (" + error.message() +
-                     ")");
-  }
   const std::string command =
       PlotScriptCommand("replay.py", {"-", *out_path, "--fps", JsonNumber(fps)});
   // A python that dies mid-stream must give an error message, not a silent SIGPIPE.

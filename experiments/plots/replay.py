@@ -13,11 +13,16 @@ points).
 OUT ending in .mp4 or .gif: the frames are encoded with ffmpeg (H.264 / a palette GIF); without
 ffmpeg the frames are kept in OUT's name without its extension plus "_frames/" and a warning is
 printed. Any other OUT is a folder that receives frame_00000.png, frame_00001.png, ...
+
+Frames are drawn into a staging folder beside OUT and moved into place (or encoded) only when the
+stream held every frame the first line announced: a stream that breaks off (oabench stopped) or a
+SIGTERM, SIGINT or SIGHUP leaves nothing, and the exit status is 1.
 """
 
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -83,6 +88,38 @@ def encode(frames_dir, out, fps):
     subprocess.run(command, check=True)
 
 
+class Stopped(Exception):
+    """The frame stream ended early, or a signal asked to stop: nothing is written then."""
+
+
+def on_signal(number, frame):
+    raise Stopped("stopped by signal %d" % number)
+
+
+def read_frames(stream, start, frames_dir):
+    """Draws every frame of the stream into frames_dir; returns the count."""
+    expected = start.get("frames")
+    fig = plt.figure(figsize=FRAME_SIZE_IN, dpi=DPI)
+    count = 0
+    try:
+        for line in stream:
+            if not line.strip():
+                continue
+            try:
+                decision = json.loads(line)
+            except json.JSONDecodeError:
+                # The writer was stopped mid-line.
+                raise Stopped("the frame stream broke off inside frame %d" % count)
+            draw_frame(fig, start, decision)
+            fig.savefig(os.path.join(frames_dir, "frame_%05d.png" % count), dpi=DPI)
+            count += 1
+    finally:
+        plt.close(fig)
+    if expected is not None and count < expected:
+        raise Stopped("the frame stream ended after %d of %d frames" % (count, expected))
+    return count
+
+
 def main(argv):
     if len(argv) < 3:
         sys.stderr.write(__doc__)
@@ -93,33 +130,42 @@ def main(argv):
         fps = float(argv[4])
     video = out.endswith(".mp4") or out.endswith(".gif")
     have_ffmpeg = shutil.which("ffmpeg") is not None
-    if not video:
-        frames_dir = out
-    elif have_ffmpeg:
-        frames_dir = tempfile.mkdtemp(prefix="oabench-replay-")
+    if video and not have_ffmpeg:
+        final_dir = os.path.splitext(out)[0] + "_frames"
+        sys.stderr.write("warning: no ffmpeg: PNG frames in %s instead of %s\n" % (final_dir,
+                                                                                 out))
     else:
-        frames_dir = os.path.splitext(out)[0] + "_frames"
-        sys.stderr.write("warning: no ffmpeg: PNG frames in %s instead of %s\n" % (frames_dir,
-                                                                                out))
-    os.makedirs(frames_dir, exist_ok=True)
-    stream = sys.stdin if source == "-" else open(source)
-    start = json.loads(stream.readline())
-    fig = plt.figure(figsize=FRAME_SIZE_IN, dpi=DPI)
-    count = 0
-    for line in stream:
-        if not line.strip():
-            continue
-        draw_frame(fig, start, json.loads(line))
-        fig.savefig(os.path.join(frames_dir, "frame_%05d.png" % count), dpi=DPI)
-        count += 1
-    plt.close(fig)
-    if video and have_ffmpeg:
-        try:
-            encode(frames_dir, out, fps)
-        finally:
-            shutil.rmtree(frames_dir, ignore_errors=True)
-    sys.stderr.write("replay: %d frames -> %s\n" % (count, out if video and have_ffmpeg
-                                                    else frames_dir))
+        final_dir = None if video else out
+    # Frames are drawn into a staging folder beside the output and moved into place (or encoded)
+    # only when the stream is complete: an interrupted replay leaves nothing behind.
+    parent = os.path.dirname(os.path.abspath(final_dir or out))
+    staging = tempfile.mkdtemp(prefix=".oabench-replay-", dir=parent)
+    for number in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):
+        signal.signal(number, on_signal)
+    try:
+        stream = sys.stdin if source == "-" else open(source)
+        first = stream.readline()
+        if not first.strip():
+            raise Stopped("the frame stream is empty")
+        count = read_frames(stream, json.loads(first), staging)
+        if final_dir is None:
+            temporary = out + ".tmp.%d%s" % (os.getpid(), os.path.splitext(out)[1])
+            try:
+                encode(staging, temporary, fps)
+                os.replace(temporary, out)
+            finally:
+                if os.path.exists(temporary):
+                    os.remove(temporary)
+        else:
+            os.makedirs(final_dir, exist_ok=True)
+            for name in sorted(os.listdir(staging)):
+                os.replace(os.path.join(staging, name), os.path.join(final_dir, name))
+    except Stopped as stopped:
+        sys.stderr.write("replay.py: %s; nothing written\n" % stopped)
+        return 1
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+    sys.stderr.write("replay: %d frames -> %s\n" % (count, final_dir or out))
     return 0 if count > 0 else 1
 
 

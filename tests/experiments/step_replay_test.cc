@@ -1,6 +1,7 @@
 // Recording episodes and replaying their decisions (`oabench episode --record`, `oabench step`,
 // `oabench replay`): the replay is exact, the pictures are made, the errors are clear.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,6 +13,8 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "algorithms/input_error.h"
 #include "algorithms/orm/decision_map.h"
@@ -21,6 +24,7 @@
 #include "environments/simulated_world.h"
 #include "experiments/episode_recording.h"
 #include "experiments/episode_runner.h"
+#include "experiments/python_plot.h"
 #include "experiments/recording_replay.h"
 #include "run_oabench.h"
 
@@ -452,6 +456,11 @@ TEST(StepReplay, ReplayWritesFramesAndVideo) {
     ++count;
   }
   EXPECT_EQ(count, 4);
+  // Bad input leaves no folder behind.
+  EXPECT_EQ(RunOabench("replay " + rec + " --out " + (dir / "none").string() + " --avoider warp")
+                .exit_code,
+            2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "none"));
   if (std::system("ffmpeg -version >/dev/null 2>&1") != 0) {
     GTEST_SKIP() << "no ffmpeg: videos not checked";
   }
@@ -465,6 +474,36 @@ TEST(StepReplay, ReplayWritesFramesAndVideo) {
       EXPECT_EQ(bytes.substr(0, 6), "GIF89a");
     } else {
       EXPECT_EQ(bytes.substr(4, 4), "ftyp");
+    }
+  }
+}
+
+// A replay stopped part way (oabench killed, so its stream to replay.py breaks off) writes
+// nothing: no frames folder, no video, and no staging folder left beside them.
+TEST(StepReplay, AnInterruptedReplayLeavesNothingBehind) {
+  const std::filesystem::path dir = TempDir();
+  const std::string start = R"({"header": {}, "scene": null, "trajectory_W": [], "frames": 2})";
+  for (const auto& [stream, out] : std::vector<std::pair<std::string, std::string>>{
+           {start + "\n", "frames"},               // ended before any frame
+           {start + "\n{\"output\": ", "frames"},  // broke off inside a frame
+           {start + "\n", "clip.gif"},             // a video the same way
+       }) {
+    std::ofstream(dir / "stream.jsonl") << stream;
+    const std::string command =
+        PlotScriptCommand("replay.py", {(dir / "stream.jsonl").string(), (dir / out).string()}) +
+        " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string said;
+    char buffer[512];
+    while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) said.append(buffer, n);
+    const int status = pclose(pipe);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << said;
+    EXPECT_NE(said.find("nothing written"), std::string::npos) << said;
+    EXPECT_FALSE(std::filesystem::exists(dir / out)) << out;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      EXPECT_EQ(entry.path().filename().string().find(".oabench-replay-"), std::string::npos)
+          << "left behind: " << entry.path();
     }
   }
 }
