@@ -30,9 +30,8 @@ constexpr NumberRange kTimeLimitMinRange_s{0.0, false, kTimeLimitRange_s.high, f
 
 using Fields = YamlReader::Fields;
 
-// Ids end up in episode keys, CSV cells and file names.
-// Ids name folders and files: "." and ".." (any id of dots only) would name the folder itself or
-// its parent.
+// Ids end up in episode keys, CSV cells and file and folder names: "." and ".." (any id of dots
+// only) would name the folder itself or its parent.
 bool IsPlainId(const std::string& id) {
   if (id.find_first_not_of('.') == std::string::npos) return false;
   for (const char c : id) {
