@@ -48,7 +48,9 @@ ParameterAssignments ParseAssignmentsMap(const YamlReader& reader, const YAML::N
   if (node.IsNull()) return assignments;
   const Fields fields(reader, node, key, {});
   for (const auto& [name, value] : fields.entries()) {
-    if (!value.IsScalar() || value.Scalar().empty()) {
+    // Quoted scalars are strings, as in scene files (YamlReader::Number): "0.01" is refused there
+    // and here alike.
+    if (!value.IsScalar() || value.Scalar().empty() || value.Tag() == "!") {
       reader.Fail(value, fields.Child(name),
                   "expected a value (a number), got " + YamlReader::Describe(value));
     }
