@@ -3,6 +3,7 @@
 // Checked reading of YAML files whose errors name "file:line:column: key: expected ..., got ...".
 // Shared by the scene loader's format and the experiment suites (experiments/suite.cc), so that
 // every file a user writes reports mistakes the same way. Header-only: callers link yaml-cpp.
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -209,22 +210,54 @@ class YamlReader {
   // one document: a second one (after `---`) would otherwise be ignored without a word, and a
   // user who appended a scene or suite there would believe it ran.
   YAML::Node Load(const std::string& text) const {
-    std::vector<YAML::Node> documents;
     try {
-      documents = YAML::LoadAll(text);
+      YAML::Node document = YAML::Load(text);
+      // The parser asked for one more document, once: YAML::LoadAll, which asks until there is
+      // none, never returns on some malformed text (found by the scene parser's fuzz target).
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      FirstNode second;
+      parser.HandleNextDocument(second);  // the first document again
+      second = FirstNode{};
+      if (parser.HandleNextDocument(second) && second.found) {
+        Fail(MarkOf(second.mark), "(document)",
+             "expected one YAML document, got a second one (after '---') here");
+      }
+      return document;
     } catch (const YAML::Exception& e) {
       Fail(MarkOf(e.mark), "(yaml)", "expected valid YAML, got a syntax error: " + e.msg);
     }
-    for (std::size_t i = 1; i < documents.size(); ++i) {
-      if (!documents[i].IsNull()) {
-        Fail(documents[i], "(document)",
-             "expected one YAML document, got a second one (after '---') here");
-      }
-    }
-    return documents.empty() ? YAML::Node() : documents.front();
   }
 
  private:
+  // Where a document's first node (not a bare null) starts, from the parser's events.
+  struct FirstNode : YAML::EventHandler {
+    bool found = false;
+    YAML::Mark mark;
+    void Note(const YAML::Mark& at) {
+      if (!found) mark = at;
+      found = true;
+    }
+    void OnDocumentStart(const YAML::Mark&) override {}
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark& at, YAML::anchor_t) override { Note(at); }
+    void OnScalar(const YAML::Mark& at, const std::string&, YAML::anchor_t,
+                  const std::string&) override {
+      Note(at);
+    }
+    void OnSequenceStart(const YAML::Mark& at, const std::string&, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {
+      Note(at);
+    }
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark& at, const std::string&, YAML::anchor_t,
+                    YAML::EmitterStyle::value) override {
+      Note(at);
+    }
+    void OnMapEnd() override {}
+  };
+
   std::string file_;
   // The empty values Fields has seen, with their keys' marks (MarkOf). Filled while parsing
   // through a const reader: a note on where things are, not part of what the reader reads.
