@@ -84,21 +84,46 @@ TEST_P(AvoiderConformance, NoPointsGivesAFiniteDirection) {
   EXPECT_TRUE(output.direction_R.allFinite());
 }
 
+// A wall across the way to the goal (4 m ahead), `distance_m` ahead, with a second, nearer layer
+// on one side (`lean` +1 left, -1 right): the kind of input that makes an avoider pick a side and
+// remember it (a kept sub goal, a hysteresis, a chosen detour), which random points rarely do.
+RandomInput MakeWallInput(double distance_m, double lean, int index) {
+  RandomInput r;
+  for (double y = -2.0; y <= 2.0; y += 0.1) {
+    for (double z = -1.0; z <= 1.0; z += 0.1) r.points_R.push_back({distance_m, y, z});
+  }
+  for (double y = 0.3; y <= 1.5; y += 0.1) {
+    for (double z = -0.5; z <= 0.5; z += 0.1) {
+      r.points_R.push_back({distance_m - 0.3, lean * y, z});
+    }
+  }
+  r.input.goal_R = {4.0, 0.0, 0.0};
+  r.input.time_s = 0.25 * index;
+  return r;
+}
+
 TEST_P(AvoiderConformance, ResetBehavesAsAFreshInstance) {
   std::unique_ptr<Avoider> used = CreateAvoider(GetParam());
   std::unique_ptr<Avoider> fresh = CreateAvoider(GetParam());
   std::mt19937_64 rng(7);
-  std::vector<RandomInput> inputs;
-  for (int k = 0; k < 25; ++k) inputs.push_back(MakeRandomInput(rng, k));
+  // Used first on random inputs and on a wall leaning left; both are then compared on a wall
+  // leaning right and random inputs: whatever `used` kept across Reset() shows in its answers.
+  std::vector<RandomInput> before;
+  for (int k = 0; k < 25; ++k) before.push_back(MakeRandomInput(rng, k));
+  for (int k = 0; k < 10; ++k) before.push_back(MakeWallInput(1.5 - 0.1 * k, 1.0, k));
+  std::vector<RandomInput> after;
+  for (int k = 0; k < 10; ++k) after.push_back(MakeWallInput(1.5 - 0.1 * k, -1.0, k));
+  for (int k = 0; k < 25; ++k) after.push_back(MakeRandomInput(rng, k));
   AvoiderOutput a;
   AvoiderOutput b;
-  for (RandomInput& r : inputs) {
+  for (RandomInput& r : before) {
     r.input.points_R = r.points_R;
     used->Step(r.input, &a);
   }
   used->Reset();
   fresh->Reset();
-  for (const RandomInput& r : inputs) {
+  for (RandomInput& r : after) {
+    r.input.points_R = r.points_R;
     used->Step(r.input, &a);
     fresh->Step(r.input, &b);
     EXPECT_EQ(a.direction_R, b.direction_R);
