@@ -9,6 +9,7 @@
 
 #include "algorithms/registry.h"
 #include "environments/random_draws.h"
+#include "tests/allocation_counter.h"
 
 namespace oabench {
 namespace {
@@ -130,6 +131,32 @@ TEST_P(AvoiderConformance, ResetBehavesAsAFreshInstance) {
     EXPECT_EQ(a.status, b.status);
     EXPECT_EQ(a.speed_mps, b.speed_mps);
   }
+}
+
+// avoider.h's law: no heap allocation per step once the buffers have grown (an episode runs
+// thousands of steps, a suite millions). The same inputs twice: the first pass grows every
+// buffer to its largest, the second must not allocate.
+TEST_P(AvoiderConformance, DoesNotAllocatePerStepInSteadyState) {
+  if (GetParam().rfind("mrpt_", 0) == 0) {
+    GTEST_SKIP() << "MRPT's own navigate() allocates (its log record and gap lists, "
+                    "algorithms/mrpt/README.md): a peer's implementation, measured as it is";
+  }
+  std::unique_ptr<Avoider> avoider = CreateAvoider(GetParam());
+  std::mt19937_64 rng(11);
+  std::vector<RandomInput> inputs;
+  for (int k = 0; k < 10; ++k)
+    inputs.push_back(MakeWallInput(1.5 - 0.1 * k, k % 2 ? 1.0 : -1.0, k));
+  for (int k = 0; k < 25; ++k) inputs.push_back(MakeRandomInput(rng, k));
+  for (RandomInput& r : inputs) r.input.points_R = r.points_R;
+  // The instrument works: a vector allocates while counting.
+  std::vector<int> probe;
+  EXPECT_GE(oabench::testing::AllocationsOf([&] { probe.resize(10); }), 1);
+  AvoiderOutput output;
+  for (const RandomInput& r : inputs) avoider->Step(r.input, &output);
+  const long allocations = oabench::testing::AllocationsOf([&] {
+    for (const RandomInput& r : inputs) avoider->Step(r.input, &output);
+  });
+  EXPECT_EQ(allocations, 0);
 }
 
 TEST_P(AvoiderConformance, RejectsBadInput) {

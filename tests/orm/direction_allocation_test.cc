@@ -1,37 +1,16 @@
 // DirectionSolver::Solve keeps its buffers across calls: once it has seen the largest point
-// count, further calls do not allocate (spec section 4b). Counted with a replaced global
-// operator new that only counts while a flag is set (the rest of the test program is unaffected).
+// count, further calls do not allocate (spec section 4b). Counted with the test programs'
+// allocation counter (tests/allocation_counter.h).
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <new>
 #include <random>
 #include <vector>
 
 #include "algorithms/orm/direction_solver.h"
+#include "tests/allocation_counter.h"
 #include "tests/orm/random_scenes.h"
 #include "tests/orm/synthetic_scan.h"
-
-namespace {
-bool g_counting = false;
-long g_allocations = 0;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-// The nothrow form too (std::stable_sort's temporary buffer takes it): replacing only some forms
-// would pair another library's new with this delete, which AddressSanitizer reports.
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  if (g_counting) ++g_allocations;
-  return std::malloc(size == 0 ? 1 : size);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 namespace oabench::orm {
 namespace {
@@ -53,21 +32,18 @@ TEST(DirectionAllocation, SolveDoesNotAllocateInSteadyState) {
     solver.Solve(scene.points_R, scene.target_R, 0.3, 0.6, &solution);  // warm-up
   }
   // The instrument itself works: a vector allocates while counting.
-  g_counting = true;
-  std::vector<int>* probe = new std::vector<int>(10);
-  g_counting = false;
+  std::vector<int>* probe = nullptr;
+  EXPECT_GE(oabench::testing::AllocationsOf([&] { probe = new std::vector<int>(10); }), 2);
   delete probe;
-  EXPECT_GE(g_allocations, 2);
-  g_allocations = 0;
-  g_counting = true;
   int empty_boundaries = 0;
-  for (const testing::RandomScene& scene : scenes) {
-    solver.Solve(scene.points_R, scene.target_R, 0.3, 0.6, &solution);
-    for (bool empty : solution.boundary_empty) empty_boundaries += empty;
-  }
-  solver.Solve(dense, Eigen::Vector3d(2, -1, 0), 0.3, 0.6, &solution);
-  g_counting = false;
-  EXPECT_EQ(g_allocations, 0);
+  const long allocations = oabench::testing::AllocationsOf([&] {
+    for (const testing::RandomScene& scene : scenes) {
+      solver.Solve(scene.points_R, scene.target_R, 0.3, 0.6, &solution);
+      for (bool empty : solution.boundary_empty) empty_boundaries += empty;
+    }
+    solver.Solve(dense, Eigen::Vector3d(2, -1, 0), 0.3, 0.6, &solution);
+  });
+  EXPECT_EQ(allocations, 0);
   EXPECT_GT(empty_boundaries, 0);  // the no-boundary path ran too
 }
 
