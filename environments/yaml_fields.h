@@ -212,7 +212,7 @@ class YamlReader {
   YAML::Node Load(const std::string& text) const {
     try {
       YAML::Node document = YAML::Load(text);
-      // The parser asked for one more document, once: YAML::LoadAll, which asks until there is
+      // The parser is asked for one more document, once: YAML::LoadAll, which asks until there is
       // none, never returns on some malformed text (found by the scene parser's fuzz target).
       std::istringstream in(text);
       YAML::Parser parser(in);
