@@ -13,16 +13,17 @@
 
 namespace oabench {
 
-void CheckWritableFilePath(const std::string& path, const std::string& what) {
+void CheckWritableFilePath(const std::string& path, const std::string& what,
+                           const std::string& thing) {
   namespace fs = std::filesystem;
   const fs::path folder = fs::absolute(fs::path(path)).parent_path();
   std::error_code error;
   if (!fs::is_directory(folder, error)) {
-    throw InputError(what + " '" + path + "': expected a file in an existing folder, but " +
+    throw InputError(what + " '" + path + "': expected " + thing + " in an existing folder, but " +
                      folder.string() + " does not exist");
   }
   if (::access(folder.c_str(), W_OK) != 0) {
-    throw InputError(what + " '" + path + "': expected a file in a writable folder, but " +
+    throw InputError(what + " '" + path + "': expected " + thing + " in a writable folder, but " +
                      folder.string() + " is not writable");
   }
   if (fs::is_directory(fs::path(path), error)) {

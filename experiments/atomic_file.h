@@ -23,8 +23,10 @@ bool IsTemporaryFileName(const std::string& file_name);
 // killed run): a live process's temporary is kept. Returns how many were removed.
 int RemoveStaleTemporaries(const std::string& folder);
 
-// Throws InputError (naming `what` and the path) unless `path`'s folder exists and is writable.
-void CheckWritableFilePath(const std::string& path, const std::string& what);
+// Throws InputError (naming `what` and the path) unless `path`'s folder exists and is writable
+// (and `path` is not a folder). `thing` is what the path should name, for the message.
+void CheckWritableFilePath(const std::string& path, const std::string& what,
+                           const std::string& thing = "a file");
 
 // Makes the results folder `dir` (and its parents) unless it exists; throws InputError naming
 // `what` (the flag) and the cause when it is a file, cannot be made, or is not writable.

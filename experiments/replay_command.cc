@@ -119,7 +119,7 @@ int RunReplayCommand(std::vector<std::string> arguments) {
   } else if (!fs::exists(*out_path, error)) {
     // replay.py makes the folder once every frame is drawn (so that bad input or an interrupted
     // replay leaves none): its parent must be there to hold it.
-    CheckWritableFilePath(*out_path, "--out");
+    CheckWritableFilePath(*out_path, "--out", "a folder for the PNG frames");
   }
 
   const std::string path = ResolveRecordingPath(*from);

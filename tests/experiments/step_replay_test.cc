@@ -461,6 +461,12 @@ TEST(StepReplay, ReplayWritesFramesAndVideo) {
                 .exit_code,
             2);
   EXPECT_FALSE(std::filesystem::exists(dir / "none"));
+  const CommandRun orphan =
+      RunOabench("replay " + rec + " --out " + (dir / "no" / "frames").string());
+  EXPECT_EQ(orphan.exit_code, 2);
+  EXPECT_NE(orphan.out.find("expected a folder for the PNG frames in an existing folder"),
+            std::string::npos)
+      << orphan.out;
   if (std::system("ffmpeg -version >/dev/null 2>&1") != 0) {
     GTEST_SKIP() << "no ffmpeg: videos not checked";
   }
