@@ -25,20 +25,25 @@ void ArgumentReader::FailMissing(const std::string& what) const {
 
 std::string ArgumentReader::Take() { return arguments_.at(next_++); }
 
-std::string ArgumentReader::TakeValue(std::string_view flag) {
+std::string ArgumentReader::TakeAnyValue(std::string_view flag) {
   if (done()) Fail(std::string(flag) + ": expected a value after it, got the end of the line");
   // No flag takes an empty value: `--out ""` would quietly mean the default folder, `--trace ""`
   // no file at all.
   std::string value = Take();
   if (value.empty()) Fail(std::string(flag) + ": expected a value after it, got an empty one");
-  if (flag != "--set" && !given_.emplace(flag).second) {
+  return value;
+}
+
+std::string ArgumentReader::TakeValue(std::string_view flag) {
+  std::string value = TakeAnyValue(flag);
+  if (!given_.emplace(flag).second) {
     Fail(std::string(flag) + ": expected it at most once, got it twice");
   }
   return value;
 }
 
 void ArgumentReader::TakeAssignment(std::string_view flag, ParameterAssignments* into) {
-  auto assignment = ParseAssignment(TakeValue(flag));
+  auto assignment = ParseAssignment(TakeAnyValue(flag));
   for (const auto& [key, unused] : *into) {
     if (key == assignment.first) {
       Fail(std::string(flag) + " " + key + ": expected each key once, got it twice");

@@ -20,11 +20,11 @@ class ArgumentReader {
   // The next argument, consumed.
   std::string Take();
   // The value after `flag` (which was just taken); throws when missing or empty, and when the
-  // flag was given before (only --set repeats: a second --out would silently win).
+  // flag was given before (a second --out would silently win).
   std::string TakeValue(std::string_view flag);
   double TakeDouble(std::string_view flag);
-  // The KEY=VALUE after `flag` (--set), appended to `into`; a key already there is an error (the
-  // second value would silently win).
+  // The KEY=VALUE after `flag` (--set, which repeats), appended to `into`; a key already there is
+  // an error (the second value would silently win).
   void TakeAssignment(std::string_view flag, ParameterAssignments* into);
   std::uint64_t TakeUnsigned(std::string_view flag);
 
@@ -39,6 +39,8 @@ class ArgumentReader {
   std::string command_;
   std::vector<std::string> arguments_;
   size_t next_ = 0;
+  // The value after `flag`, neither missing nor empty (TakeValue without the once-only rule).
+  std::string TakeAnyValue(std::string_view flag);
   std::set<std::string, std::less<>> given_;  // the flags TakeValue() has read
 };
 
