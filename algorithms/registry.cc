@@ -47,7 +47,14 @@ std::span<const AvoiderEntry> AvoiderRegistry() { return kEntries; }
 std::unique_ptr<Avoider> CreateAvoider(std::string_view name,
                                        const ParameterAssignments& assignments) {
   for (const AvoiderEntry& entry : kEntries) {
-    if (entry.name == name) return entry.create(assignments);
+    if (entry.name != name) continue;
+    // The message names the avoider: on a command line its --set flags may stand far from
+    // --avoider, and in a replay some assignments come from the recording.
+    try {
+      return entry.create(assignments);
+    } catch (const InputError& e) {
+      throw InputError("avoider '" + std::string(name) + "': " + e.what());
+    }
   }
   std::string valid;
   for (const AvoiderEntry& entry : kEntries) {

@@ -24,7 +24,8 @@ struct AvoiderEntry {
 // The registered avoiders in alphabetical order: one explicit table, no static registration.
 std::span<const AvoiderEntry> AvoiderRegistry();
 
-// Creates an avoider by name. Throws InputError listing the valid names for an unknown one.
+// Creates an avoider by name. Throws InputError listing the valid names for an unknown one, and
+// for a bad assignment one that starts "avoider 'NAME': " and then says which key and why.
 std::unique_ptr<Avoider> CreateAvoider(std::string_view name,
                                        const ParameterAssignments& assignments = {});
 

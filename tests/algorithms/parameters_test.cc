@@ -94,6 +94,8 @@ TEST(Registry, IsAlphabeticalAndNamesMatchTheAvoiders) {
 TEST(Registry, UnknownParameterOfAnAvoiderIsRejected) {
   const std::string message = ErrorOf([] { CreateAvoider("straight", {{"speed", "1"}}); });
   EXPECT_NE(message.find("unknown parameter 'speed'"), std::string::npos) << message;
+  // Named, since on a command line the --set flags may stand far from --avoider.
+  EXPECT_EQ(message.rfind("avoider 'straight': ", 0), 0u) << message;
 }
 
 }  // namespace

@@ -73,7 +73,7 @@ TEST(Cli, AMissingMrptModuleIsAClearErrorForTheMrptAvoidersOnly) {
   for (const std::string avoider : {"mrpt_nd", "mrpt_vff"}) {
     const CommandRun run = RunOabench(episode + " --avoider " + avoider);
     EXPECT_EQ(run.exit_code, 2) << run.out;
-    EXPECT_NE(run.out.find("error: OABENCH_MRPT_ENGINE=" + missing +
+    EXPECT_NE(run.out.find("error: avoider '" + avoider + "': OABENCH_MRPT_ENGINE=" + missing +
                            ": the MRPT avoiders (mrpt_nd, mrpt_vff) run in " + missing +
                            ", it could not be loaded"),
               std::string::npos)

@@ -139,7 +139,7 @@ TEST(SuiteParse, ErrorsNameFileLineColumnAndKey) {
       {"name: s\nscenes: [open.yaml]\navoiders: [teleporter]\n",
        "suite.yaml:3:12: avoiders[0]: unknown avoider 'teleporter'"},
       {"name: s\nscenes: [open.yaml]\navoiders:\n  - {type: orm, parameters: {nope: 1}}\n",
-       "suite.yaml:4:12: avoiders[0]: unknown parameter 'nope'"},
+       "suite.yaml:4:12: avoiders[0]: avoider 'orm': unknown parameter 'nope'"},
       {"name: s\nscenes:\n  - {generator: forest, seeds: [5, 2]}\navoiders: [straight]\n",
        "scenes[0].seeds[1]: expected a whole number in [5"},
       {"name: s\nscenes:\n  - {generator: no_such_generator}\navoiders: [straight]\n",
