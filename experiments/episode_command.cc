@@ -138,8 +138,8 @@ int RunEpisodeCommand(std::vector<std::string> arguments) {
   }
   if (json) {
     // The reference path: planned on first use with the default planner, cached after.
-    WriteEpisodeJson(world.scene(), *avoider_name, options.seed, law, trace,
-                     PrepareEpisodeReference(world), std::cout);
+    WriteEpisodeJson(world.scene(), *avoider_name, ResolveParameters(*avoider_name, assignments),
+                     options.seed, law, trace, PrepareEpisodeReference(world), std::cout);
   } else {
     WriteEpisodeText(world.scene(), *avoider_name, trace, std::cout);
   }

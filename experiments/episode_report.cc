@@ -7,16 +7,11 @@
 
 namespace oabench {
 
-namespace {
-
-void WriteJson(const Scene& scene, std::string_view avoider, std::uint64_t seed, MotionLawKind law,
-               const EpisodeTrace& trace, const EpisodeReference* reference, std::ostream& out) {
-  EpisodeContext scene_only;  // without a reference: the scene's own facts, no detour metric
-  scene_only.max_speed_mps = scene.motion.max_speed_mps;
-  scene_only.security_distance_m = scene.motion.security_distance_m;
-  scene_only.goal_position_W = scene.goal_position_W;
-  const EpisodeMetrics metrics =
-      ComputeEpisodeMetrics(trace, reference != nullptr ? reference->context : scene_only);
+void WriteEpisodeJson(const Scene& scene, std::string_view avoider,
+                      const ParameterValues& parameters, std::uint64_t seed, MotionLawKind law,
+                      const EpisodeTrace& trace, const EpisodeReference& reference,
+                      std::ostream& out) {
+  const EpisodeMetrics metrics = ComputeEpisodeMetrics(trace, reference.context);
   JsonObjectWriter json(out);
   json.String("outcome", ToString(trace.outcome))
       .String("avoider", avoider)
@@ -30,26 +25,19 @@ void WriteJson(const Scene& scene, std::string_view avoider, std::uint64_t seed,
       .Number("mean_speed_mps", metrics.mean_speed_mps)
       .Number("min_clearance_m", metrics.min_clearance_m)
       .Number("final_goal_distance_m", (trace.end_position_W - scene.goal_position_W).norm());
-  if (reference == nullptr) {
-    json.Null("reference_length_m").Null("path_length_ratio");
-  } else {
-    json.Number("reference_length_m", reference->context.reference_length_m)
-        .Number("path_length_ratio", metrics.efficiency.path_length_ratio);
-  }
-  json.Number("oscillation", metrics.oscillation_headline())
+  json.Number("reference_length_m", reference.context.reference_length_m)
+      .Number("path_length_ratio", metrics.efficiency.path_length_ratio)
+      .Number("oscillation", metrics.oscillation_headline())
       .Number("goal_deviation_max_deg", metrics.goal_deviation_max_deg)
       .Number("toward_obstacle_fraction", metrics.safety.toward_obstacle_fraction)
       .Number("step_time_us_mean", metrics.step_time_us_mean)
       .Number("step_time_us_p99", metrics.step_time_us_p99);
   // Beyond the contract: every other metric of metrics/README.md.
-  if (reference != nullptr) {
-    json.String("reference_status", reference->path.solved ? "solved" : "unsolvable")
-        .String("reference_planner", reference->path.planner)
-        .Number("reference_plan_length_m", reference->path.solved
-                                               ? std::optional<double>(reference->path.length_m)
-                                               : std::nullopt);
-  }
-  json.Number("time_to_goal_s", metrics.efficiency.time_to_goal_s)
+  json.String("reference_status", reference.path.solved ? "solved" : "unsolvable")
+      .String("reference_planner", reference.path.planner)
+      .Number("reference_plan_length_m",
+              reference.path.solved ? std::optional<double>(reference.path.length_m) : std::nullopt)
+      .Number("time_to_goal_s", metrics.efficiency.time_to_goal_s)
       .Number("barn_score", metrics.efficiency.barn_score)
       .Number("inside_security_distance_fraction", metrics.safety.inside_security_distance_fraction)
       .Integer("azimuth_reversals", metrics.oscillation.azimuth_reversals)
@@ -71,10 +59,11 @@ void WriteJson(const Scene& scene, std::string_view avoider, std::uint64_t seed,
       .Integer("sensor_empty_scans", trace.sensor_empty_scans)
       .Number("step_time_us_p50", metrics.compute.p50_us)
       .Number("step_time_us_max", metrics.compute.max_us);
+  // The avoider's every parameter as it ran (defaults and --set), as `oabench step --json` names
+  // them, so that a result says how to reproduce it.
+  for (const auto& [key, value] : parameters) json.Number("parameter." + key, value);
   if (trace.outcome == EpisodeOutcome::kError) json.String("error", trace.error);
 }
-
-}  // namespace
 
 EpisodeReference PrepareEpisodeReference(const SimulatedWorld& world, const PlanCache& cache) {
   const Scene& scene = world.scene();
@@ -92,17 +81,6 @@ EpisodeReference PrepareEpisodeReference(const SimulatedWorld& world, const Plan
   context.straight_line_blocked = world.collision().SweptSphereCollides(
       scene.start_position_W, scene.goal_position_W, scene.robot_radius_m);
   return reference;
-}
-
-void WriteEpisodeJson(const Scene& scene, std::string_view avoider, std::uint64_t seed,
-                      MotionLawKind law, const EpisodeTrace& trace, std::ostream& out) {
-  WriteJson(scene, avoider, seed, law, trace, nullptr, out);
-}
-
-void WriteEpisodeJson(const Scene& scene, std::string_view avoider, std::uint64_t seed,
-                      MotionLawKind law, const EpisodeTrace& trace,
-                      const EpisodeReference& reference, std::ostream& out) {
-  WriteJson(scene, avoider, seed, law, trace, &reference, out);
 }
 
 void WriteEpisodeText(const Scene& scene, std::string_view avoider, const EpisodeTrace& trace,

@@ -8,16 +8,11 @@
 #include "environments/reference_planner.h"
 #include "environments/scene.h"
 #include "environments/simulated_world.h"
+#include "experiments/episode_recording.h"
 #include "metrics/episode_metrics.h"
 #include "metrics/episode_trace.h"
 
 namespace oabench {
-
-// The result of one episode as `oabench episode --json` prints it: the fields of
-// shared/spec/contract.md, one JSON object. Without a reference path (the overload below has
-// one) reference_length_m and path_length_ratio are null.
-void WriteEpisodeJson(const Scene& scene, std::string_view avoider, std::uint64_t seed,
-                      MotionLawKind law, const EpisodeTrace& trace, std::ostream& out);
 
 // The scene's reference path and the facts the metrics need beyond the trace.
 struct EpisodeReference {
@@ -33,12 +28,15 @@ struct EpisodeReference {
 EpisodeReference PrepareEpisodeReference(const SimulatedWorld& world,
                                          const PlanCache& cache = PlanCache::Default());
 
-// The same JSON with every metric of metrics/README.md filled: reference_length_m,
-// path_length_ratio, oscillation (reversals per metre), toward_obstacle_fraction and the extra
-// fields listed there.
-void WriteEpisodeJson(const Scene& scene, std::string_view avoider, std::uint64_t seed,
-                      MotionLawKind law, const EpisodeTrace& trace,
-                      const EpisodeReference& reference, std::ostream& out);
+// The result of one episode as `oabench episode --json` prints it, one JSON object: the fields
+// of shared/spec/contract.md, then every other metric of metrics/README.md, the reference's
+// status, planner and length, and the avoider's parameters as it ran (`parameter.KEY`, as
+// `oabench step --json` has them). reference_length_m and path_length_ratio are null for a
+// scene the planner found unsolvable.
+void WriteEpisodeJson(const Scene& scene, std::string_view avoider,
+                      const ParameterValues& parameters, std::uint64_t seed, MotionLawKind law,
+                      const EpisodeTrace& trace, const EpisodeReference& reference,
+                      std::ostream& out);
 
 // The same, as one human-readable line (and the error, if any).
 void WriteEpisodeText(const Scene& scene, std::string_view avoider, const EpisodeTrace& trace,

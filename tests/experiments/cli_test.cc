@@ -8,6 +8,8 @@
 #include <fstream>
 #include <string>
 
+#include "algorithms/registry.h"
+#include "experiments/json_values.h"
 #include "run_oabench.h"
 
 namespace {
@@ -81,6 +83,26 @@ TEST(Cli, AMissingMrptModuleIsAClearErrorForTheMrptAvoidersOnly) {
   }
   EXPECT_EQ(RunOabench(episode + " --avoider orm").exit_code, 0);
   unsetenv("OABENCH_MRPT_ENGINE");
+}
+
+// Beyond the contract: every parameter the avoider ran with, the --set ones and the defaults.
+TEST(Cli, EpisodeJsonNamesTheAvoidersParameters) {
+  const CommandRun run =
+      RunOabench("episode " + Source("scenes/examples/wall.yaml") +
+                 " --avoider potential_field --set repulsive_gain=0.5 --time-limit 1 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find("\"parameter.repulsive_gain\": 0.5,"), std::string::npos) << run.out;
+  for (const oabench::AvoiderEntry& entry : oabench::AvoiderRegistry()) {
+    if (entry.name != "potential_field") continue;
+    for (const oabench::ParameterSpec& spec : entry.defaults()) {
+      if (spec.name == "repulsive_gain") continue;
+      EXPECT_NE(
+          run.out.find("\"parameter." + spec.name + "\": " + oabench::JsonNumber(*spec.value, 10)),
+          std::string::npos)
+          << spec.name << "\n"
+          << run.out;
+    }
+  }
 }
 
 TEST(Cli, EpisodeStopsAtTheTimeLimitAndPrintsLargeSeeds) {
