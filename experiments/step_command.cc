@@ -55,7 +55,7 @@ options:
                         boundaries, sub goals, target, u_dom, u_sol, the case), for vfh3d its
                         histograms, for potential_field its forces, and the scene around the
                         robot from above and from the side. The picture's data is kept beside
-                        it as OUT.json (experiments/RECORDING.md)
+                        it as OUT.png.json or OUT.svg.json (experiments/RECORDING.md)
 Exit 0 when the decision ran (whether or not it matches the recording); 2 for bad input.
 )";
 
@@ -202,7 +202,9 @@ void PrintText(const DecisionContext& c, bool threw, const std::string& error,
 
 // Writes the decision data next to the picture and runs the plot script.
 void Plot(const DecisionContext& context, const std::string& out_path) {
-  const std::string json_path = std::filesystem::path(out_path).replace_extension(".json").string();
+  // OUT.png.json, not OUT.json: a picture's data never replaces a user's own OUT.json (such as an
+  // episode's --json output), nor that of OUT.svg beside it.
+  const std::string json_path = out_path + ".json";
   WriteFileAtomically(json_path, [&](std::ostream& out) { WriteDecisionJson(context, out); });
   const int status = RunPlotScript("plot_decision.py", {json_path, out_path});
   if (status != 0) {

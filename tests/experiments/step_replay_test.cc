@@ -422,7 +422,7 @@ TEST(StepReplay, PlotsAreImagesOfTheExpectedSize) {
       EXPECT_NE(svg.find("width=\"1152pt\" height=\"648pt\""), std::string::npos);
       EXPECT_NE(svg.find("</svg>"), std::string::npos);
     }
-    const std::string data = ReadFile(std::filesystem::path(out).replace_extension(".json"));
+    const std::string data = ReadFile(out.string() + ".json");
     EXPECT_NE(data.find(c.data_key), std::string::npos) << c.arguments;
     if (c.data_key == "\"orm\": {") {
       EXPECT_NE(data.find("\"matches_avoider\": true"), std::string::npos)
@@ -433,6 +433,21 @@ TEST(StepReplay, PlotsAreImagesOfTheExpectedSize) {
           << c.arguments << ": the scene's obstacles are in the data";
     }
   }
+}
+
+// A picture's data goes beside it as OUT.png.json / OUT.svg.json: neither replaces the other, nor
+// a file of the user's own named OUT.json (say an episode's --json output).
+TEST(StepReplay, PlotDataNeverReplacesAnotherFile) {
+  const std::filesystem::path dir = TempDir();
+  std::ofstream(dir / "points.csv") << "x,y,z\n1,0.5,0\n2,0,0.3\n";
+  std::ofstream(dir / "wall.json") << "mine";
+  const std::string step = "step --points " + (dir / "points.csv").string() + " --goal 4,0,0";
+  ASSERT_EQ(RunOabench(step + " --plot " + (dir / "wall.png").string()).exit_code, 0);
+  ASSERT_EQ(RunOabench(step + " --avoider vfh3d --plot " + (dir / "wall.svg").string()).exit_code,
+            0);
+  EXPECT_EQ(ReadFile(dir / "wall.json"), "mine");
+  EXPECT_NE(ReadFile(dir / "wall.png.json").find("\"avoider\": \"orm\""), std::string::npos);
+  EXPECT_NE(ReadFile(dir / "wall.svg.json").find("\"avoider\": \"vfh3d\""), std::string::npos);
 }
 
 // `oabench replay` writes one 1280 x 720 PNG frame per drawn step to a folder, and a video
