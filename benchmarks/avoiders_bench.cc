@@ -3,7 +3,7 @@
 // ceiling, a wall, 40 boxes) and raw clouds of 1k, 10k and 100k points on the same boxes. MRPT gets
 // the same 3D points and cut their horizontal slice inside Step(), so they run on the matching
 // horizontal scan (counter slice_points). allocs_per_iter counts heap allocations per Step() in
-// steady state. Figures: algorithms/*/README.md, "Speed".
+// steady state. Figures: README.md, "Speed".
 //   build/benchmarks/avoiders_bench
 #include <benchmark/benchmark.h>
 

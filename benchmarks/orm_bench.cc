@@ -153,7 +153,7 @@ BENCHMARK(BM_BuildAndSelect)->Name("BM_BuildAndSelect/tight_box")->Arg(-1);
 
 // The direction stage alone (constraints, subspaces, combination) on the sector points of the
 // scan (0), the tight box (-1) and the raw clouds. The target is the goal here (no selection),
-// so the figures stay comparable with the earlier ones README.md cites.
+// so the figures stay comparable with the earlier ones algorithms/orm/PERFORMANCE-HISTORY.md cites.
 void BM_DirectionSolve(benchmark::State& state) {
   const auto& points = Input(static_cast<int>(state.range(0)));
   SectorMatrix sectors;

@@ -27,7 +27,7 @@ struct TraceRow {
   int sensed_points = 0;
   // Whether the sphere moved straight along direction_W would touch an obstacle before covering
   // the distance to the goal or the sensor's range, whichever is less (the simulator knows the
-  // obstacles; metrics/README.md, "Motion toward obstacles").
+  // obstacles; metrics/README.md, "Safety").
   bool toward_obstacle = false;
   std::vector<double> debug;  // values of EpisodeTrace::debug_names
 };

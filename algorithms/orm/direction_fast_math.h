@@ -2,8 +2,9 @@
 
 // Branch-light arctangents for the direction stage's per-point work (spherical coordinates of
 // every cone axis): libm's atan2 and asin cost about 100 instructions each, and the stage needs
-// them for every sector point. These are accurate to about 1e-11 rad, far below the raster's own
-// tolerance (FastAcos errs by 7e-5 rad, and the coarse pass keeps a margin of 2e-4 rad).
+// them for every cone the raster takes. These are accurate to about 1e-11 rad, far below the
+// raster's own tolerance (FastAcos errs by 7e-5 rad, and the raster's row skip keeps a margin of
+// 2e-4 rad).
 
 #include <cmath>
 #include <numbers>
