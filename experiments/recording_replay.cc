@@ -18,7 +18,10 @@ bool SameBits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 }
 
 std::string Text(const Eigen::Vector3d& v) {
-  return "(" + JsonNumber(v.x()) + ", " + JsonNumber(v.y()) + ", " + JsonNumber(v.z()) + ")";
+  // Appended, not `"(" + ...`: g++ 12 warns falsely (-Wrestrict) on that chain here.
+  std::string text = "(";
+  text += JsonNumber(v.x()) + ", " + JsonNumber(v.y()) + ", " + JsonNumber(v.z()) + ")";
+  return text;
 }
 
 }  // namespace
