@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 
 #include "algorithms/input_error.h"
 
@@ -43,6 +44,29 @@ void CreateResultsFolder(const std::string& dir, const std::string& what) {
     throw InputError(expected + "but it cannot be created (" + error.message() + ")");
   }
   if (::access(dir.c_str(), W_OK) != 0) throw InputError(expected + "but it is not writable");
+}
+
+void MoveEarlierResultsAside(const std::string& dir, const std::string& command,
+                             const std::string& what, const std::string& advice) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (!fs::exists(fs::path(dir) / "episodes.csv", error)) return;
+  fs::path folder = fs::path(dir).lexically_normal();
+  if (folder.filename().empty()) folder = folder.parent_path();
+  fs::path aside;
+  for (int n = 1;; ++n) {
+    aside = folder;
+    aside += ".previous-" + std::to_string(n);
+    if (!fs::exists(aside, error)) break;
+  }
+  fs::rename(folder, aside, error);
+  if (error) {
+    throw InputError(what + " '" + dir +
+                     "': holds earlier results that could not be moved aside to " + aside.string() +
+                     " (" + error.message() + "); " + advice);
+  }
+  std::cerr << command << ": earlier results in " << folder.string() << " moved to "
+            << aside.string() << "\n";
 }
 
 void WriteFileAtomically(const std::string& path,

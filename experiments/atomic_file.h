@@ -32,4 +32,11 @@ void CheckWritableFilePath(const std::string& path, const std::string& what,
 // `what` (the flag) and the cause when it is a file, cannot be made, or is not writable.
 void CreateResultsFolder(const std::string& dir, const std::string& what);
 
+// Nothing a user ran is lost: when `dir` holds a result set (an episodes.csv), moves the folder
+// aside whole to DIR.previous-N (the first N not taken) and says so on stderr, "COMMAND: earlier
+// results in DIR moved to ...". Throws InputError when the move fails, naming `what` (the flag)
+// and ending with `advice` (what the user can do instead).
+void MoveEarlierResultsAside(const std::string& dir, const std::string& command,
+                             const std::string& what, const std::string& advice);
+
 }  // namespace oabench

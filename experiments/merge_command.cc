@@ -24,7 +24,8 @@ summary.csv, summary.tex and the plots. Every input must hold the same suite. Ex
 input.
 
 options:
-  --out DIR      the merged folder (created if missing)
+  --out DIR      the merged folder (created if missing); one of the inputs merges in place,
+                 and any other folder holding results is moved aside to DIR.previous-N first
   --no-plots     skip experiments/plots/plot_suite.py
 )";
 
@@ -89,8 +90,14 @@ int RunMergeCommand(std::vector<std::string> arguments) {
   }
   rows = CanonicalRows(std::move(rows));
 
-  CreateResultsFolder(*out_dir, "--out");
   std::error_code error;
+  // Into one of the inputs: merged in place (its rows are among the merged ones). Any other
+  // folder holding results is moved aside whole first, as `oabench run` does.
+  bool in_place = false;
+  for (const std::string& input : inputs) in_place |= fs::equivalent(input, *out_dir, error);
+  if (!in_place)
+    MoveEarlierResultsAside(*out_dir, "oabench merge", "--out", "choose another --out");
+  CreateResultsFolder(*out_dir, "--out");
   // Traces and the scenes' geometry (for the plots), each file copied whole or not at all; the
   // temporaries of a killed run or merge are neither copied nor left behind.
   for (const char* sub : {"traces", "scenes"}) {

@@ -469,25 +469,9 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
   // Only now, with the suite's every scene and variant known to be good, is the folder touched.
   // Nothing a user ran is lost: a complete or partial earlier result set in the folder is moved
   // aside whole (DIR.previous-N) unless --resume asks to complete it.
-  if (!options.resume && fs::exists(fs::path(options.out_dir) / "episodes.csv", error)) {
-    fs::path folder = fs::path(options.out_dir).lexically_normal();
-    if (folder.filename().empty()) folder = folder.parent_path();
-    fs::path aside;
-    for (int n = 1;; ++n) {
-      aside = folder;
-      aside += ".previous-" + std::to_string(n);
-      if (!fs::exists(aside, error)) break;
-    }
-    fs::rename(folder, aside, error);
-    if (error) {
-      throw InputError("--out '" + options.out_dir +
-                       "': holds earlier results that could not be "
-                       "moved aside to " +
-                       aside.string() + " (" + error.message() +
-                       "); pass --resume or choose another --out");
-    }
-    std::cerr << "oabench run: earlier results in " << folder.string() << " moved to "
-              << aside.string() << "\n";
+  if (!options.resume) {
+    MoveEarlierResultsAside(options.out_dir, "oabench run", "--out",
+                            "pass --resume or choose another --out");
   }
   CreateResultsFolder(options.out_dir, "--out");
   // Temporaries of a killed earlier run (the folder is being resumed or was just created).

@@ -338,9 +338,10 @@ std::map<std::string, std::string> Files(const fs::path& root) {
   return files;
 }
 
-// `oabench merge` writes into a folder that holds an older merged set; killed at any moment it
-// leaves each file old or new, never part of one.
-TEST(KillResume, AKilledMergeLeavesEveryFileOldOrNew) {
+// `oabench merge` into a folder that holds an older merged set moves that set aside whole
+// (DIR.previous-1), then writes the new one; killed at any moment it loses nothing of the old set
+// and leaves each new file whole or absent, never part of one.
+TEST(KillResume, AKilledMergeLosesNothingAndLeavesEveryFileWhole) {
   const fs::path dir = SuiteTempDir();
   WriteSmallScenes(dir);
   WriteText(dir / "suite.yaml", KillSuiteText());
@@ -376,29 +377,33 @@ TEST(KillResume, AKilledMergeLeavesEveryFileOldOrNew) {
   int kills = 0, torn = 0;
   for (int i = 0; i < 20; ++i) {
     fs::remove_all(dir / "target");
+    fs::remove_all(dir / "target.previous-1");
     fs::copy(dir / "old", dir / "target", fs::copy_options::recursive);
     const Child child = RunAndKill(merge, options, moment(random));
     kills += child.killed;
     if (!child.killed) {
       EXPECT_EQ(child.exit_code, 0) << ReadText(dir / "last.stderr");
     }
-    const std::string csv = DeterministicPart(dir / "target" / "episodes.csv");
-    EXPECT_TRUE(csv == old_csv || csv == new_csv) << "episodes.csv neither old nor new";
+    // The old set: still in place (killed before the move) or moved aside whole.
+    const bool moved = fs::exists(dir / "target.previous-1");
+    if (moved) {
+      EXPECT_EQ(Files(dir / "target.previous-1"), old_files) << "the old set is not whole";
+    }
+    // Nothing is written before the move; after it episodes.csv is the new one or not there yet.
+    if (!moved || fs::exists(dir / "target" / "episodes.csv")) {
+      EXPECT_EQ(DeterministicPart(dir / "target" / "episodes.csv"), moved ? new_csv : old_csv)
+          << "episodes.csv neither old nor new";
+    }
+    if (!fs::exists(dir / "target")) continue;
     for (const auto& [name, text] : Files(dir / "target")) {
       if (name.find(".tmp.") != std::string::npos) continue;  // a killed atomic write's temporary
       if (name == "episodes.csv") continue;                   // compared above ('#' date aside)
-      if (name.rfind("traces/", 0) == 0) {
-        // A trace is the old copy or the new (the run's) file; a torn copy is neither.
-        const bool whole =
-            text == new_files[name] || (old_files.count(name) == 1 && text == old_files[name]);
-        torn += !whole;
-        EXPECT_TRUE(whole) << name << " is half copied (" << text.size() << " of "
-                           << new_files[name].size() << " bytes)";
-        continue;
-      }
-      EXPECT_TRUE((old_files.count(name) == 1 && text == old_files[name]) ||
-                  text == new_files[name])
-          << name << " is neither the old file nor the new one";
+      // Before the move every file is the old one; after it each is the new one, copied whole.
+      const bool whole =
+          moved ? text == new_files[name] : old_files.count(name) == 1 && text == old_files[name];
+      torn += name.rfind("traces/", 0) == 0 && !whole;
+      EXPECT_TRUE(whole) << name << " is neither the old file nor a whole new one (" << text.size()
+                         << " bytes)";
     }
   }
   EXPECT_GT(kills, 0);

@@ -239,6 +239,32 @@ TEST(SuiteRunner, ShardsMergeIntoTheUnshardedRun) {
   EXPECT_TRUE(std::filesystem::exists(dir / "merged" / "summary.md"));
 }
 
+// Nothing a user ran is lost by a merge either: a --out folder holding other results (here a
+// whole run) is moved aside first; one of the inputs as --out merges in place.
+TEST(SuiteRunner, MergeMovesOtherResultsAsideAndMergesIntoAnInputInPlace) {
+  const auto dir = SuiteTempDir();
+  const Suite suite = SmallSuite(dir);
+  RunSmall(suite, dir / "full", 2);
+  RunSmall(suite, dir / "shard0", 1, false, 0, 2);
+  RunSmall(suite, dir / "shard1", 1, false, 1, 2);
+  const std::string earlier = ReadText(dir / "full" / "episodes.csv");
+  const BinaryRun into_other = RunBinary("merge " + (dir / "shard0").string() + " --out " +
+                                         (dir / "full").string() + " --no-plots");
+  ASSERT_EQ(into_other.exit_code, 0) << into_other.out;
+  EXPECT_NE(into_other.out.find("oabench merge: earlier results in"), std::string::npos)
+      << into_other.out;
+  EXPECT_EQ(ReadText(dir / "full.previous-1" / "episodes.csv"), earlier);
+  EXPECT_EQ(DataLines(ReadText(dir / "full" / "episodes.csv")).size(), 8u);
+
+  const BinaryRun in_place =
+      RunBinary("merge " + (dir / "shard0").string() + " " + (dir / "shard1").string() + " --out " +
+                (dir / "shard0").string() + " --no-plots");
+  ASSERT_EQ(in_place.exit_code, 0) << in_place.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "shard0.previous-1"));
+  EXPECT_EQ(DeterministicPart(dir / "shard0" / "episodes.csv"),
+            DeterministicPart(dir / "full.previous-1" / "episodes.csv"));
+}
+
 TEST(SuiteRunner, MergeRefusesShardsOfDifferentSuiteDefinitions) {
   const auto dir = SuiteTempDir();
   const Suite suite = SmallSuite(dir);
