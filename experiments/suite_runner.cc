@@ -466,6 +466,35 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
     }
   }
 
+  // Repetitions differ only by the seed of the sensor's noise, dropout and faults; the rest of an
+  // episode is deterministic. A variant that draws none of them on a scene repeats one episode,
+  // which adds nothing to the rates and would narrow their intervals falsely: say so, once per
+  // variant.
+  if (suite.repetitions > 1) {
+    std::vector<std::size_t> noiseless_scenes(suite.variants.size(), 0);
+    std::vector<bool> counted(suite.scenes.size() * suite.variants.size(), false);
+    for (const std::size_t i : todo) {
+      const SuiteEpisode& episode = episodes[i];
+      const std::size_t slot = episode.scene * suite.variants.size() + episode.variant;
+      if (counted[slot]) continue;
+      counted[slot] = true;
+      const SensorSpec sensor =
+          WithSensorVariant(*scenes[episode.scene], suite.variants[episode.variant]).sensor;
+      if (sensor.noise_stddev_m == 0.0 && sensor.dropout_probability == 0.0 &&
+          !sensor.faults.any()) {
+        ++noiseless_scenes[episode.variant];
+      }
+    }
+    for (std::size_t v = 0; v < suite.variants.size(); ++v) {
+      if (noiseless_scenes[v] == 0) continue;
+      log << "warning: sensor variant '" << suite.variants[v].name << "' has no noise, dropout or "
+          << "faults on " << noiseless_scenes[v] << " scene(s): its " << suite.repetitions
+          << " repetitions there are one episode run " << suite.repetitions
+          << " times, and the summary counts each (use repetitions: 1, or give the variant "
+             "noise)\n";
+    }
+  }
+
   // Only now, with the suite's every scene and variant known to be good, is the folder touched.
   // Nothing a user ran is lost: a complete or partial earlier result set in the folder is moved
   // aside whole (DIR.previous-N) unless --resume asks to complete it.

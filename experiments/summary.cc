@@ -212,8 +212,9 @@ void WriteSummaryMarkdown(const SummaryInputs& inputs, std::ostream& out) {
   out << "# Suite " << inputs.suite_name << "\n\n" << rows.size() << " episodes";
   if (inputs.expected_episodes > 0 && inputs.expected_episodes != rows.size()) {
     out << " of " << inputs.expected_episodes
-        << " (incomplete: one shard, or an interrupted run; `oabench merge` the shards or run "
-           "again with --resume)";
+        << " (incomplete: a shard, an interrupted run, or a merge of some of the shards; "
+           "`oabench merge` every shard, or complete an interrupted run or shard in its own "
+           "folder with `oabench run --resume`)";
   }
   out << ". Rates over the solvable episodes (scenes with a reference path); success with its "
          "95% Wilson interval. Path-length ratio: median [IQR] over successes. Oscillation: "

@@ -215,6 +215,51 @@ TEST(SuiteRunner, ExistingResultsAreMovedAsideNotOverwritten) {
   EXPECT_EQ(DataLines(ReadText(dir / "out" / "episodes.csv")).size(), 16u);
 }
 
+// Repetitions differ only by the sensor's seed: with a noiseless variant they are one episode run
+// again, cell for cell, and the run says so (once, for that variant only).
+TEST(SuiteRunner, RepetitionsOfANoiselessVariantAreIdenticalAndTheRunWarns) {
+  const auto dir = SuiteTempDir();
+  const Suite suite = SmallSuite(dir);
+  std::ostringstream log;
+  SuiteRunOptions options;
+  options.out_dir = (dir / "out").string();
+  options.progress = false;
+  options.log = &log;
+  RunSuite(suite, options);
+  EXPECT_NE(log.str().find("warning: sensor variant 'clean' has no noise, dropout or faults on 2 "
+                           "scene(s): its 2 repetitions"),
+            std::string::npos)
+      << log.str();
+  EXPECT_EQ(log.str().find("variant 'noisy'"), std::string::npos) << log.str();
+  // The premise: repetition 0 and 1 of a clean episode agree in every cell but seed, key and
+  // timing; the noisy ones do not all agree.
+  const EpisodesFile file = ReadEpisodesFile((dir / "out" / "episodes.csv").string());
+  const std::vector<std::string>& columns = EpisodeColumns();
+  auto same_but_seed = [&](const CsvRow& a, const CsvRow& b) {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const std::string& name = columns[c];
+      if (name == "seed" || name == "key" || name == "repetition" || name == "episode" ||
+          name == "trace_file" || IsTimingColumn(name)) {
+        continue;
+      }
+      if (a[c] != b[c]) return false;
+    }
+    return true;
+  };
+  int clean_pairs = 0, noisy_differ = 0;
+  for (std::size_t i = 0; i + 1 < file.rows.size(); i += 2) {
+    const bool clean = Cell(file.rows[i], "variant") == "clean";
+    if (clean) {
+      EXPECT_TRUE(same_but_seed(file.rows[i], file.rows[i + 1])) << Cell(file.rows[i], "key");
+      ++clean_pairs;
+    } else {
+      noisy_differ += !same_but_seed(file.rows[i], file.rows[i + 1]);
+    }
+  }
+  EXPECT_EQ(clean_pairs, 4);
+  EXPECT_GT(noisy_differ, 0);
+}
+
 using BinaryRun = testing::CommandRun;
 constexpr auto RunBinary = testing::RunOabench;
 
