@@ -217,11 +217,14 @@ void WriteSummaryMarkdown(const SummaryInputs& inputs, std::ostream& out) {
            "folder with `oabench run --resume`)";
   }
   out << ". Rates over the solvable episodes (scenes with a reference path); success with its "
-         "95% Wilson interval. Path-length ratio: median [IQR] over successes. Oscillation: "
-         "heading reversals per metre (median, mean). Max goal deviation: median over episodes "
-         "of the largest angle between the chosen and the goal direction. Step: the avoider's "
-         "compute time per step (median over episodes of the mean and of the p99; wall clock, "
-         "varies between runs).\n\n";
+         "95% Wilson interval. Over the successes: path-length ratio (median [IQR]), time to goal "
+         "and speed (medians of the episodes' time and mean speed). Over every solvable episode, "
+         "failures included: oscillation, heading reversals per metre (median, mean; a robot "
+         "that stalls has many per metre), max goal deviation (median over episodes of the "
+         "largest angle between the chosen and the goal direction), toward obstacle (mean over "
+         "episodes of the share of steps that head into an obstacle) and step, the avoider's "
+         "compute time per step (median over episodes of the "
+         "mean and of the p99; wall clock, varies between runs).\n\n";
   const bool variant = groups.empty() ? false : ShowVariant(groups);
   out << "| family | avoider |" << (variant ? " sensor |" : "")
       << " episodes | success [95% CI] | collision | timeout | error | path ratio [IQR] | "
@@ -346,7 +349,9 @@ void WriteSummaryCsv(const SummaryInputs& inputs, std::ostream& out) {
 void WriteSummaryTex(const SummaryInputs& inputs, std::ostream& out) {
   const std::vector<GroupSummary> groups = SummarizeEpisodes(*inputs.rows);
   out << "% oabench suite " << inputs.suite_name << ": rates over solvable episodes; success "
-      << "with its 95% Wilson interval; path ratio median [IQR] over successes.\n"
+      << "with its 95% Wilson interval; path ratio median [IQR] over successes; osc./m median "
+         "over every solvable episode. n: solvable episodes (unsolvable scenes are listed in "
+         "summary.md).\n"
       << "\\begin{tabular}{lllrlrrlrr}\n\\hline\n"
       << "family & avoider & sensor & $n$ & success [95\\% CI] & coll. & t/o & path ratio & "
          "osc./m & step $\\mu$s \\\\\n\\hline\n";

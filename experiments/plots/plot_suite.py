@@ -9,8 +9,10 @@ geometry DIR/scenes/*.json (both when the suite kept traces) and writes DIR/plot
                             obstacles (dark: those reaching into the heights, resp. the y band,
                             the robots passed through)
   velocity_<scene>.png      v and w over time per avoider (as the thesis' figures 4.1-4.4)
-  success_rates.png         success rate per scene family and avoider, with 95% Wilson intervals
-Only the first repetition of the first sensor variant of each (scene, avoider) is drawn.
+  success_rates.png         success rate per scene family and avoider, with 95% Wilson intervals,
+                            one panel per sensor variant
+Trajectories and velocities: only the first repetition of the first sensor variant of each
+(scene, avoider), and the first N scenes (--max-scenes, default 12).
 """
 
 import csv
@@ -142,38 +144,39 @@ def plot_scene(directory, out, scene, entries):
 
 
 def plot_success_rates(summary, out):
-    families = []
-    avoiders = []
+    """One panel per sensor variant, one bar per (family, avoider)."""
+    families, avoiders, variants = [], [], []
     for row in summary:
-        if row["family"] not in families:
-            families.append(row["family"])
-        if row["avoider"] not in avoiders:
-            avoiders.append(row["avoider"])
-    first_variant = summary[0]["variant"]
-    fig, ax = plt.subplots(figsize=(max(6, 1.2 * len(families) * max(1, len(avoiders)) / 2), 4.5))
+        for values, key in ((families, "family"), (avoiders, "avoider"), (variants, "variant")):
+            if row[key] not in values:
+                values.append(row[key])
     width = 0.8 / max(1, len(avoiders))
-    for a, avoider in enumerate(avoiders):
-        xs, rates, low, high = [], [], [], []
-        for f, family in enumerate(families):
-            for row in summary:
-                if (row["family"], row["avoider"], row["variant"]) != (family, avoider,
-                                                                       first_variant):
-                    continue
-                rate = number(row["success_rate"])
-                if rate is None:
-                    continue
-                xs.append(f + (a - (len(avoiders) - 1) / 2) * width)
-                rates.append(rate)
-                low.append(max(0.0, rate - number(row["success_ci95_low"])))
-                high.append(max(0.0, number(row["success_ci95_high"]) - rate))
-        ax.bar(xs, rates, width, yerr=[low, high], capsize=3, label=avoider)
-    ax.set_xticks(range(len(families)))
-    ax.set_xticklabels(families, rotation=20, ha="right")
-    ax.set_ylim(0, 1.05)
-    ax.set_ylabel("success rate (95% Wilson interval)")
-    ax.set_title("success per scene family (sensor: %s)" % first_variant)
-    ax.legend(fontsize="small")
-    ax.grid(True, axis="y", alpha=0.3)
+    fig, axes = plt.subplots(len(variants), 1, squeeze=False, sharex=True,
+                             figsize=(max(6, 1.2 * len(families) * max(1, len(avoiders)) / 2),
+                                      0.5 + 4.0 * len(variants)))
+    for ax, variant in zip(axes[:, 0], variants):
+        for a, avoider in enumerate(avoiders):
+            xs, rates, low, high = [], [], [], []
+            for f, family in enumerate(families):
+                for row in summary:
+                    if (row["family"], row["avoider"], row["variant"]) != (family, avoider,
+                                                                           variant):
+                        continue
+                    rate = number(row["success_rate"])
+                    if rate is None:
+                        continue
+                    xs.append(f + (a - (len(avoiders) - 1) / 2) * width)
+                    rates.append(rate)
+                    low.append(max(0.0, rate - number(row["success_ci95_low"])))
+                    high.append(max(0.0, number(row["success_ci95_high"]) - rate))
+            ax.bar(xs, rates, width, yerr=[low, high], capsize=3, label=avoider)
+        ax.set_ylim(0, 1.05)
+        ax.set_ylabel("success rate (95% Wilson interval)")
+        ax.set_title("success per scene family (sensor: %s)" % variant)
+        ax.legend(fontsize="small")
+        ax.grid(True, axis="y", alpha=0.3)
+    axes[-1, 0].set_xticks(range(len(families)))
+    axes[-1, 0].set_xticklabels(families, rotation=20, ha="right")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "success_rates.png"), dpi=100)
     plt.close(fig)

@@ -26,12 +26,14 @@
 #include "experiments/episode_runner.h"
 #include "experiments/python_plot.h"
 #include "experiments/recording_replay.h"
+#include "png_size.h"
 #include "run_oabench.h"
 
 namespace oabench {
 namespace {
 
 using testing::CommandRun;
+using testing::PngSize;
 using testing::RunOabench;
 
 std::string Source(const std::string& relative) {
@@ -363,21 +365,6 @@ TEST(StepReplay, DecisionMapShowsTheConeOfOnePoint) {
       EXPECT_NEAR(std::acos(map.solution.direction_R.dot(u_o)), gamma, 1e-6);
     }
   }
-}
-
-// Width and height from a PNG's IHDR chunk (bytes 16..23, big-endian), or {0, 0}.
-std::pair<int, int> PngSize(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char header[24] = {};
-  in.read(reinterpret_cast<char*>(header), sizeof(header));
-  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (!in || std::memcmp(header, kSignature, 8) != 0 || std::memcmp(header + 12, "IHDR", 4)) {
-    return {0, 0};
-  }
-  auto word = [&](int at) {
-    return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3];
-  };
-  return {word(16), word(20)};
 }
 
 std::string ReadFile(const std::filesystem::path& path) {

@@ -13,6 +13,7 @@
 #include "algorithms/registry.h"
 #include "experiments/suite.h"
 #include "experiments/suite_results.h"
+#include "tests/experiments/png_size.h"
 #include "tests/experiments/run_oabench.h"
 #include "tests/experiments/suite_test_support.h"
 
@@ -308,6 +309,18 @@ TEST(SuiteRunner, MergeMovesOtherResultsAsideAndMergesIntoAnInputInPlace) {
   EXPECT_FALSE(std::filesystem::exists(dir / "shard0.previous-1"));
   EXPECT_EQ(DeterministicPart(dir / "shard0" / "episodes.csv"),
             DeterministicPart(dir / "full.previous-1" / "episodes.csv"));
+}
+
+// The plots of a run: success rates get one 4-inch panel per sensor variant (here clean and
+// noisy: 6 x 8.5 inches at 100 dpi), trajectories one picture per scene.
+TEST(SuiteRunner, PlotsShowEverySensorVariantsSuccessRates) {
+  const auto dir = SuiteTempDir();
+  SmallSuite(dir);
+  const BinaryRun run = RunBinary("run " + (dir / "suite.yaml").string() + " --out " +
+                                  (dir / "out").string() + " --quiet");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_EQ(testing::PngSize(dir / "out" / "plots" / "success_rates.png"), std::make_pair(600, 850))
+      << run.out;
 }
 
 TEST(SuiteRunner, MergeRefusesShardsOfDifferentSuiteDefinitions) {
