@@ -72,4 +72,17 @@ std::uint64_t ArgumentReader::TakeUnsigned(std::string_view flag) {
   return value;
 }
 
+std::uint64_t ArgumentReader::TakeUnsigned(std::string_view flag, std::uint64_t min,
+                                           std::uint64_t max) {
+  const std::string text = TakeValue(flag);
+  std::uint64_t value = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || value < min ||
+      value > max) {
+    Fail(std::string(flag) + ": expected a whole number in [" + std::to_string(min) + ", " +
+         std::to_string(max) + "], got '" + text + "'");
+  }
+  return value;
+}
+
 }  // namespace oabench

@@ -27,6 +27,9 @@ class ArgumentReader {
   // an error (the second value would silently win).
   void TakeAssignment(std::string_view flag, ParameterAssignments* into);
   std::uint64_t TakeUnsigned(std::string_view flag);
+  // The same within [min, max]: text and range errors alike say "expected a whole number in
+  // [min, max], got 'TEXT'".
+  std::uint64_t TakeUnsigned(std::string_view flag, std::uint64_t min, std::uint64_t max);
 
   // Throws an InputError for this command: "oabench COMMAND: MESSAGE (see oabench COMMAND --help)".
   [[noreturn]] void Fail(const std::string& message) const;

@@ -118,9 +118,7 @@ int RunPlanCommand(std::vector<std::string> arguments) {
     } else if (flag == "--seed") {
       settings.seed = reader.TakeUnsigned(flag);
     } else if (flag == "--attempts") {
-      const std::uint64_t attempts = reader.TakeUnsigned(flag);
-      if (attempts < 1 || attempts > 100000) reader.Fail("--attempts: expected 1 to 100000");
-      settings.rrt_connect_attempts = static_cast<int>(attempts);
+      settings.rrt_connect_attempts = static_cast<int>(reader.TakeUnsigned(flag, 1, 100000));
     } else if (flag == "--cache") {
       cache_folder = reader.TakeValue(flag);
       // The cache would skip a folder it cannot use without a word; a user who named one asked

@@ -87,8 +87,7 @@ int RunReplayCommand(std::vector<std::string> arguments) {
     } else if (flag == "--out") {
       out_path = reader.TakeValue(flag);
     } else if (flag == "--every") {
-      every = reader.TakeUnsigned(flag);
-      if (*every == 0) reader.Fail("--every: expected a whole number >= 1");
+      every = reader.TakeUnsigned(flag, 1, 1000000000);  // an episode's most steps (1e6 s / 1 ms)
     } else if (flag == "--fps") {
       fps = reader.TakeDouble(flag);
       if (!(fps > 0.0 && fps <= 120.0)) reader.Fail("--fps: expected a number in (0, 120]");

@@ -69,9 +69,7 @@ int RunRunCommand(std::vector<std::string> arguments) {
     } else if (flag == "--out") {
       out_dir = reader.TakeValue(flag);
     } else if (flag == "--jobs") {
-      const std::uint64_t jobs = reader.TakeUnsigned(flag);
-      if (jobs < 1 || jobs > 1024) reader.Fail("--jobs: expected a whole number in [1, 1024]");
-      options.jobs = static_cast<int>(jobs);
+      options.jobs = static_cast<int>(reader.TakeUnsigned(flag, 1, 1024));
     } else if (flag == "--shard") {
       ParseShard(reader, reader.TakeValue(flag), &options);
     } else if (flag == "--resume") {
