@@ -95,8 +95,9 @@ int RunMergeCommand(std::vector<std::string> arguments) {
   // folder holding results is moved aside whole first, as `oabench run` does.
   bool in_place = false;
   for (const std::string& input : inputs) in_place |= fs::equivalent(input, *out_dir, error);
-  if (!in_place)
+  if (!in_place) {
     MoveEarlierResultsAside(*out_dir, "oabench merge", "--out", "choose another --out");
+  }
   CreateResultsFolder(*out_dir, "--out");
   // Traces and the scenes' geometry (for the plots), each file copied whole or not at all; the
   // temporaries of a killed run or merge are neither copied nor left behind.
