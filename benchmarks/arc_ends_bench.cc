@@ -1,6 +1,6 @@
 // The ends of arcs on a circle, as ArcOptimum needs them for every cone that cuts the circle
-// (algorithms/orm/PERFORMANCE-HISTORY.md, "Arc ends without trigonometry"): the centre direction c = (a, b)
-// and cos h = t of each arc in, a sortable key of both ends out.
+// (algorithms/orm/PERFORMANCE-HISTORY.md, "Arc ends without trigonometry"): the centre direction c
+// = (a, b) and cos h = t of each arc in, a sortable key of both ends out.
 // - BM_ArcEndsByAngles: the angles, atan2(b, a) -+ acos(t), as ArcOptimum computed them before.
 // - BM_ArcEndsByPseudoAngles: the end directions (ArcEnds) and their PseudoAngle, as it does now.
 // 4096 seeded arcs per iteration; items_per_second counts arcs.

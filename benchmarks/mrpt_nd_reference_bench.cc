@@ -3,7 +3,8 @@
 // adapter. Issue 3 states its ORM target against this call ("about 11 us per call on a 181-sector
 // scan here"), so the ratio of this figure to 11 us says how fast the machine at hand is compared
 // with the one the targets were written on. The scan is seeded clutter: normalised distances in
-// [0.2, 1] with a few near "obstacle" runs, the target ahead-left at (0.8, 0.3).
+// [0.2, 1] with a few near "obstacle" runs, the target ahead-left at (0.8, 0.3). Figures:
+// README.md, "Speed" (beside every figure there).
 //   build/benchmarks/mrpt_nd_reference_bench
 #include <benchmark/benchmark.h>
 #include <mrpt/nav/holonomic/CHolonomicND.h>

@@ -1,8 +1,11 @@
 // ORM stage benchmarks (Google Benchmark). Every stage apart and the whole `orm` avoider's
-// Step(), each on the full 3 deg scan of the cluttered synthetic scene (`.../scan`), on 1k, 10k
-// and 100k raw points of that scene (->Complexity() over the raw point count; the stages after
-// the sector matrix see its occupied sectors only, so they flatten out) and, where it is the
-// worst case, on the tight box (`/-1`):
+// Step(), each on the full 3 deg scan of the cluttered synthetic scene (`BM_X/scan/0`, or
+// `BM_X/0` for BM_TunnelChecksOfOneSelection, BM_Select and BM_DirectionSolve), on 1k, 10k and
+// 100k raw points of that scene (`BM_X/1000` ...; ->Complexity(oN) over the raw point count: the
+// stages after the sector matrix see its occupied sectors only, so they flatten out) and, where
+// it is the worst case, on the tight box (`BM_X/tight_box/-1`, or `BM_X/-1` for those three).
+// Figures: algorithms/orm/README.md, "What it costs now"; the front's in README-selector.md.
+//   build/benchmarks/orm_bench --benchmark_filter=BM_AvoiderStep
 //   BM_SectorMatrixBuild           sector matrix (spec section 1)
 //   BM_CandidateGeneration         sub goal candidates, full ordered and merged list (step 1)
 //   BM_TunnelPrepare               the tunnel checker's spatial hash of one step
@@ -55,7 +58,7 @@ void Timed(benchmark::State& state, Body body) {
 // Registers 1k, 10k and 100k raw points with a complexity fit over the point count, and the scan
 // (argument 0) under its own name, outside the fit.
 void RawAndScan(benchmark::internal::Benchmark* b) {
-  b->Arg(1000)->Arg(10000)->Arg(100000)->Complexity();
+  b->Arg(1000)->Arg(10000)->Arg(100000)->Complexity(benchmark::oN);
 }
 
 // Argument 0 is the full 3 deg scan of the cluttered scene, -1 the tight box, others raw cloud
@@ -70,7 +73,7 @@ void BM_SectorMatrixBuild(benchmark::State& state) {
   state.counters["sector_points"] = static_cast<double>(sectors.points().size());
   state.SetComplexityN(static_cast<int64_t>(points.size()));
 }
-BENCHMARK(BM_SectorMatrixBuild)->Arg(1000)->Arg(10000)->Arg(100000)->Complexity();
+BENCHMARK(BM_SectorMatrixBuild)->Arg(1000)->Arg(10000)->Arg(100000)->Complexity(benchmark::oN);
 BENCHMARK(BM_SectorMatrixBuild)->Name("BM_SectorMatrixBuild/scan")->Arg(0);
 
 void BM_CandidateGeneration(benchmark::State& state) {
@@ -186,6 +189,8 @@ void BM_AvoiderStep(benchmark::State& state) {
     benchmark::DoNotOptimize(output.direction_R.data());
   });
   state.counters["case"] = avoider.solution().case_number;
+  // One more than BM_Select's: from the second step on, the sub goal kept from the previous
+  // step is checked too (keep_subgoal).
   state.counters["tunnel_checks"] = avoider.selection().tunnel_checks;
   // Cones the boundary search kept, of all (algorithms/orm/README.md, "Covered cones").
   int cones = 0, kept_cones = 0;

@@ -3,7 +3,8 @@
 // seed 0, full 3 deg sensor): one ORM episode per scene (30 s limit) is run first and every
 // step's input kept; the benchmark then replays those inputs in order through one ORM avoider.
 // There every one of the 7320 rays hits (floor, ceiling, walls), so this is where the suite's
-// time goes, and what the open scan of orm_bench does not show.
+// time goes, and what the open scan of orm_bench does not show. Figures: algorithms/orm/README.md,
+// "What it costs now".
 //   build/benchmarks/orm_closed_scene_bench
 #include <benchmark/benchmark.h>
 

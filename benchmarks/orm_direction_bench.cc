@@ -2,6 +2,8 @@
 // scenes (benchmarks/bench_inputs.h) with the target the avoider itself selects there, so that
 // the figures are those of the stage inside OrmAvoider::Step(). Argument 0: the cluttered 3 deg
 // scan; -1: the tight box. allocs_per_iter counts heap allocations in steady state (0 expected).
+// Figures: algorithms/orm/README.md, "What it costs now".
+//   build/benchmarks/orm_direction_bench
 
 #include <benchmark/benchmark.h>
 

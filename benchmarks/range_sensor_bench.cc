@@ -4,7 +4,8 @@
 // BM_RangeSensorScanClosedScene: the scan in issue 6's closed generated scenes (thin slabs for
 // floor, ceiling and walls; leaning trunks, boxes, pillars) from 16 seeded poses in turn, with
 // each solid culled by its bounding sphere alone (max_balls 1) and by the default cover
-// (RayCulling): the ranges are the same bits either way, only the time differs.
+// (RayCulling): the ranges are the same bits either way, only the time differs. Figures: README.md,
+// "Speed".
 //   build/benchmarks/range_sensor_bench --benchmark_filter=ClosedScene
 #include <benchmark/benchmark.h>
 #include <btBulletCollisionCommon.h>
