@@ -103,6 +103,12 @@ struct SensorSpec {
   double noise_stddev_m = 0.0;       // Gaussian range noise
   double dropout_probability = 0.0;  // chance that a ray returns nothing
   SensorFaultSpec faults;            // injected NaN/Inf points, spikes, empty scans
+
+  // Whether a scan draws from the episode's generator (noise, dropout or a fault): the only use
+  // of an episode's seed, so without them every repetition of an episode is the same.
+  bool DrawsAtRandom() const {
+    return noise_stddev_m > 0.0 || dropout_probability > 0.0 || faults.any();
+  }
 };
 
 struct Scene {

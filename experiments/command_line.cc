@@ -2,10 +2,23 @@
 
 #include <charconv>
 #include <cmath>
+#include <optional>
 
 #include "algorithms/input_error.h"
 
 namespace oabench {
+
+namespace {
+
+// `text` as a whole number >= 0 (digits only, within 64 bits), or none.
+std::optional<std::uint64_t> WholeNumber(const std::string& text) {
+  std::uint64_t value = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || ptr != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+}  // namespace
 
 ArgumentReader::ArgumentReader(std::string_view command, std::vector<std::string> arguments)
     : command_(command), arguments_(std::move(arguments)) {}
@@ -64,25 +77,20 @@ double ArgumentReader::TakeDouble(std::string_view flag) {
 
 std::uint64_t ArgumentReader::TakeUnsigned(std::string_view flag) {
   const std::string text = TakeValue(flag);
-  std::uint64_t value = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size()) {
-    Fail(std::string(flag) + ": expected a whole number >= 0, got '" + text + "'");
-  }
-  return value;
+  const std::optional<std::uint64_t> value = WholeNumber(text);
+  if (!value) Fail(std::string(flag) + ": expected a whole number >= 0, got '" + text + "'");
+  return *value;
 }
 
 std::uint64_t ArgumentReader::TakeUnsigned(std::string_view flag, std::uint64_t min,
                                            std::uint64_t max) {
   const std::string text = TakeValue(flag);
-  std::uint64_t value = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || value < min ||
-      value > max) {
+  const std::optional<std::uint64_t> value = WholeNumber(text);
+  if (!value || *value < min || *value > max) {
     Fail(std::string(flag) + ": expected a whole number in [" + std::to_string(min) + ", " +
          std::to_string(max) + "], got '" + text + "'");
   }
-  return value;
+  return *value;
 }
 
 }  // namespace oabench

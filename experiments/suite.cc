@@ -13,6 +13,7 @@
 #include "environments/file_problem.h"
 #include "environments/fnv1a.h"
 #include "environments/yaml_fields.h"
+#include "experiments/json_values.h"
 
 namespace oabench {
 
@@ -178,6 +179,17 @@ void ParseFileScene(const YamlReader& reader, const YAML::Node& node, const std:
   AddScene(reader, node, key, std::move(scene), scenes, seen);
 }
 
+// A scene given by its text ("gen:...", "barn:N"), on top of `scene` (the entry's time limits and
+// published figures).
+void AddTextScene(const YamlReader& reader, const YAML::Node& node, const std::string& key,
+                  const std::string& text, SuiteScene scene, std::vector<SuiteScene>* scenes,
+                  std::set<std::string>* seen) {
+  scene.source = CheckedSource(reader, node, key, text);
+  scene.id = scene.source.Id();
+  scene.family = scene.source.Family();
+  AddScene(reader, node, key, std::move(scene), scenes, seen);
+}
+
 // [first, last] or [first, last, step], or one number.
 std::vector<long long> ParseRange(const YamlReader& reader, const YAML::Node& node,
                                   const std::string& key, long long low, long long high) {
@@ -209,14 +221,10 @@ void ParseSceneEntry(const YamlReader& reader, const YAML::Node& node, const std
     const std::string text = reader.Text(node, key);
     // "gen:..." and "barn:N" stand for a scene here as everywhere (scenes/README.md).
     if (text.rfind("gen:", 0) == 0 || text.rfind("barn:", 0) == 0) {
-      SuiteScene scene;
-      scene.source = CheckedSource(reader, node, key, text);
-      scene.id = scene.source.Id();
-      scene.family = scene.source.Family();
-      AddScene(reader, node, key, std::move(scene), scenes, seen);
-      return;
+      AddTextScene(reader, node, key, text, SuiteScene{}, scenes, seen);
+    } else {
+      ParseFileScene(reader, node, key, text, SuiteScene{}, scenes, seen);
     }
-    ParseFileScene(reader, node, key, text, SuiteScene{}, scenes, seen);
     return;
   }
   const Fields fields(reader, node, key,
@@ -264,12 +272,8 @@ void ParseSceneEntry(const YamlReader& reader, const YAML::Node& node, const std
   }
   if (const YAML::Node* n = fields.Find("barn")) {
     for (const long long world : ParseRange(reader, *n, fields.Child("barn"), 0, 299)) {
-      SuiteScene scene = base;
-      scene.source =
-          CheckedSource(reader, *n, fields.Child("barn"), "barn:" + std::to_string(world));
-      scene.id = scene.source.Id();
-      scene.family = scene.source.Family();
-      AddScene(reader, *n, fields.Child("barn"), std::move(scene), scenes, seen);
+      AddTextScene(reader, *n, fields.Child("barn"), "barn:" + std::to_string(world), base, scenes,
+                   seen);
     }
     return;
   }
@@ -294,11 +298,7 @@ void ParseSceneEntry(const YamlReader& reader, const YAML::Node& node, const std
   for (const long long seed : seeds) {
     std::string text = "gen:" + name + ":seed=" + std::to_string(seed);
     if (!overrides.empty()) text += ":" + overrides;
-    SuiteScene scene = base;
-    scene.source = CheckedSource(reader, name_node, fields.Child("generator"), text);
-    scene.id = scene.source.Id();
-    scene.family = scene.source.Family();
-    AddScene(reader, name_node, fields.Child("generator"), std::move(scene), scenes, seen);
+    AddTextScene(reader, name_node, fields.Child("generator"), text, base, scenes, seen);
   }
 }
 
@@ -479,12 +479,7 @@ std::uint64_t SplitMix64(std::uint64_t x) {
 }
 
 // Numbers exactly (17 significant digits), absent ones as "-".
-std::string Exact(std::optional<double> value) {
-  if (!value) return "-";
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.17g", *value);
-  return text;
-}
+std::string Exact(std::optional<double> value) { return value ? JsonNumber(*value) : "-"; }
 
 std::string Assignments(const ParameterAssignments& assignments) {
   std::string text;

@@ -470,25 +470,15 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
   // episode is deterministic. A variant that draws none of them on a scene repeats one episode,
   // which adds nothing to the rates and would narrow their intervals falsely: say so, once per
   // variant.
-  if (suite.repetitions > 1) {
-    std::vector<std::size_t> noiseless_scenes(suite.variants.size(), 0);
-    std::vector<bool> counted(suite.scenes.size() * suite.variants.size(), false);
-    for (const std::size_t i : todo) {
-      const SuiteEpisode& episode = episodes[i];
-      const std::size_t slot = episode.scene * suite.variants.size() + episode.variant;
-      if (counted[slot]) continue;
-      counted[slot] = true;
-      const SensorSpec sensor =
-          WithSensorVariant(*scenes[episode.scene], suite.variants[episode.variant]).sensor;
-      if (sensor.noise_stddev_m == 0.0 && sensor.dropout_probability == 0.0 &&
-          !sensor.faults.any()) {
-        ++noiseless_scenes[episode.variant];
-      }
+  for (std::size_t v = 0; suite.repetitions > 1 && v < suite.variants.size(); ++v) {
+    int noiseless_scenes = 0;
+    for (const std::optional<Scene>& scene : scenes) {
+      noiseless_scenes +=
+          scene && !WithSensorVariant(*scene, suite.variants[v]).sensor.DrawsAtRandom();
     }
-    for (std::size_t v = 0; v < suite.variants.size(); ++v) {
-      if (noiseless_scenes[v] == 0) continue;
+    if (noiseless_scenes > 0) {
       log << "warning: sensor variant '" << suite.variants[v].name << "' has no noise, dropout or "
-          << "faults on " << noiseless_scenes[v] << " scene(s): its " << suite.repetitions
+          << "faults on " << noiseless_scenes << " scene(s): its " << suite.repetitions
           << " repetitions there are one episode run " << suite.repetitions
           << " times, and the summary counts each (use repetitions: 1, or give the variant "
              "noise)\n";
