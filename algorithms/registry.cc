@@ -28,7 +28,7 @@ const std::array kEntries = {
         "MRPT's Virtual Force Field (Borenstein and Koren 1989) on a horizontal scan slice",
         &CreateWithAssignments<MrptVffAvoider>, &DefaultParameterSpecs<MrptVffAvoider>},
 #endif
-    AvoiderEntry{"orm", "the 3D Obstacle-Restriction Method (Vikenmark 2006; spec orm3d.md)",
+    AvoiderEntry{"orm", "the 3D Obstacle-Restriction Method (Vikenmark 2006; docs/orm3d-method.md)",
                  &CreateWithAssignments<OrmAvoider>, &DefaultParameterSpecs<OrmAvoider>},
     AvoiderEntry{"potential_field",
                  "Khatib's artificial potential field in 3D (conic/quadratic goal, FIRAS points)",

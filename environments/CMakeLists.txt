@@ -25,6 +25,6 @@ add_library(oabench_environments
 target_link_libraries(oabench_environments
   PUBLIC oabench_algorithms
   PRIVATE oabench_bullet oabench_ompl fcl yaml-cpp assimp::assimp ZLIB::ZLIB)
-# The BARN data is found beside the repository (../shared/data/barn) unless OABENCH_BARN_DIR says.
+# The BARN data is read from the repository's data/barn unless OABENCH_BARN_DIR says otherwise.
 set_source_files_properties(barn_import.cc PROPERTIES
   COMPILE_DEFINITIONS "OABENCH_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

@@ -79,16 +79,16 @@ std::string BarnFolder() {
   if (const char* env = std::getenv("OABENCH_BARN_DIR"); env != nullptr && *env != '\0') {
     if (!fs::is_directory(fs::path(env) / tail)) {
       throw InputError("OABENCH_BARN_DIR=" + std::string(env) + ": no " + tail.string() +
-                       " folder there (the BARN data set, see scenes/README.md)");
+                       " folder there (the BARN data set, data/barn/README.md)");
     }
     return env;
   }
-  const fs::path beside = fs::path(OABENCH_SOURCE_DIR) / ".." / "shared" / "data" / "barn";
-  if (!fs::is_directory(beside / tail)) {
-    throw InputError("BARN data not found: no " + (beside / tail).lexically_normal().string() +
+  const fs::path in_tree = fs::path(OABENCH_SOURCE_DIR) / "data" / "barn";
+  if (!fs::is_directory(in_tree / tail)) {
+    throw InputError("BARN data not found: no " + (in_tree / tail).lexically_normal().string() +
                      "; set OABENCH_BARN_DIR to the folder holding jackal_helper/worlds/BARN");
   }
-  return beside.lexically_normal().string();
+  return in_tree.lexically_normal().string();
 }
 
 Scene ImportBarnWorld(int world, const std::string& barn_folder) {

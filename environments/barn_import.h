@@ -22,8 +22,8 @@ namespace oabench {
 // Robot, control and sensor settings are the thesis' (R 0.3 m).
 Scene ImportBarnWorld(int world, const std::string& barn_folder);
 
-// The BARN folder: $OABENCH_BARN_DIR when set, else <source dir>/../shared/data/barn. Throws
-// InputError naming both places when neither holds jackal_helper/worlds/BARN.
+// The BARN folder: $OABENCH_BARN_DIR when set, else the repository's data/barn. Throws
+// InputError naming the folder when it holds no jackal_helper/worlds/BARN.
 std::string BarnFolder();
 
 inline constexpr double kBarnCeiling_m = 2.0;

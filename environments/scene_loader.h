@@ -6,7 +6,7 @@
 
 namespace oabench {
 
-// Reads a scene file (the YAML of docs/contract: shared/spec/contract.md, plus the optional
+// Reads a scene file (the YAML of docs/contract.md, plus the optional
 // `robot`, `control` and `sensor` sections documented in scenes/README.md), loads its meshes
 // (paths relative to the scene file's folder) and checks it whole: unknown keys, wrong types,
 // non-finite numbers, impossible values, a start or goal outside the bounds or inside an

@@ -29,7 +29,7 @@ EpisodeReference PrepareEpisodeReference(const SimulatedWorld& world,
                                          const PlanCache& cache = PlanCache::Default());
 
 // The result of one episode as `oabench episode --json` prints it, one JSON object: the fields
-// of shared/spec/contract.md, then every other metric of metrics/README.md, the reference's
+// of docs/contract.md, then every other metric of metrics/README.md, the reference's
 // status, planner and length, and the avoider's parameters as it ran (`parameter.KEY`, as
 // `oabench step --json` has them). reference_length_m and path_length_ratio are null for a
 // scene the planner found unsolvable.

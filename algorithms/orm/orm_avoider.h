@@ -9,7 +9,7 @@
 namespace oabench {
 
 // The 3D Obstacle-Restriction Method (Vikenmark 2006, extending Minguez 2005; spec
-// /work/shared/spec/orm3d.md): sector matrix -> sub goal selector -> direction stage. It returns
+// docs/orm3d-method.md): sector matrix -> sub goal selector -> direction stage. It returns
 // the direction of motion only; experiments/ applies the shared motion law (spec section 5).
 //
 // Status: kNoReachableTarget when no target passes the tunnel check (the goal is then used as

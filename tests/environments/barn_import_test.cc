@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
+#include <filesystem>
+#include <optional>
 #include <string>
 
 #include "algorithms/input_error.h"
@@ -46,7 +50,7 @@ TEST(BarnImport, EveryWorldImportsWithClearStartAndGoal) {
   for (int w = 0; w < 300; ++w) {
     const Scene scene = ImportBarnWorld(w, BarnFolder());
     const int n = CylinderCount(scene);
-    EXPECT_GE(n, 181) << w;  // the data set's range, SOURCES.md
+    EXPECT_GE(n, 181) << w;  // the data set's range, data/barn/README.md
     EXPECT_LE(n, 365) << w;
     const CollisionWorld world(scene);
     EXPECT_GT(world.Clearance(scene.start_position_W, 0.3), 0.0) << w;
@@ -54,17 +58,55 @@ TEST(BarnImport, EveryWorldImportsWithClearStartAndGoal) {
   }
 }
 
-TEST(BarnImport, MissingFolderIsAnInputErrorNamingIt) {
-  try {
-    ImportBarnWorld(0, "/nonexistent/barn");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/barn"), std::string::npos) << e.what();
+// Sets an environment variable for one scope and restores what was there before.
+class ScopedEnvironment {
+ public:
+  ScopedEnvironment(const char* name, const std::string& value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old;
+    ::setenv(name, value.c_str(), 1);
   }
-  ::setenv("OABENCH_BARN_DIR", "/nonexistent/barn", 1);
-  EXPECT_THROW(BarnFolder(), InputError);
-  ::unsetenv("OABENCH_BARN_DIR");
-  EXPECT_NO_THROW(BarnFolder());
+  ~ScopedEnvironment() {
+    if (old_) {
+      ::setenv(name_, old_->c_str(), 1);
+    } else {
+      ::unsetenv(name_);
+    }
+  }
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+TEST(BarnImport, MissingFolderIsAnInputErrorNamingIt) {
+  const std::string missing =
+      (std::filesystem::temp_directory_path() / ("oabench_no_barn_" + std::to_string(::getpid())))
+          .string();
+  ASSERT_FALSE(std::filesystem::exists(missing));
+  try {
+    ImportBarnWorld(0, missing);
+    FAIL() << "imported a world from a folder that does not exist";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
+  }
+  ScopedEnvironment barn_dir("OABENCH_BARN_DIR", missing);
+  try {
+    BarnFolder();
+    FAIL() << "OABENCH_BARN_DIR names a folder that does not exist";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("OABENCH_BARN_DIR=" + missing), std::string::npos)
+        << e.what();
+  }
+}
+
+// Without OABENCH_BARN_DIR the worlds come from the repository's own data/barn.
+TEST(BarnImport, DefaultFolderIsTheRepositorysData) {
+  if (std::getenv("OABENCH_BARN_DIR") != nullptr) {
+    GTEST_SKIP() << "OABENCH_BARN_DIR is set, so the default folder is not the one in use";
+  }
+  const std::filesystem::path expected =
+      std::filesystem::path(OABENCH_SOURCE_DIR) / "data" / "barn";
+  EXPECT_EQ(std::filesystem::path(BarnFolder()), expected.lexically_normal());
 }
 
 }  // namespace
