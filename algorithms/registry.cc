@@ -44,6 +44,14 @@ const std::array kEntries = {
 
 std::span<const AvoiderEntry> AvoiderRegistry() { return kEntries; }
 
+std::string RegisteredAvoiderNames() {
+  std::string names;
+  for (const AvoiderEntry& entry : kEntries) {
+    names += (names.empty() ? "" : ", ") + std::string(entry.name);
+  }
+  return names;
+}
+
 std::unique_ptr<Avoider> CreateAvoider(std::string_view name,
                                        const ParameterAssignments& assignments) {
   for (const AvoiderEntry& entry : kEntries) {
@@ -56,12 +64,8 @@ std::unique_ptr<Avoider> CreateAvoider(std::string_view name,
       throw InputError("avoider '" + std::string(name) + "': " + e.what());
     }
   }
-  std::string valid;
-  for (const AvoiderEntry& entry : kEntries) {
-    valid += (valid.empty() ? "" : ", ") + std::string(entry.name);
-  }
   throw InputError("unknown avoider '" + std::string(name) +
-                   "'; expected one of the registered avoiders: " + valid);
+                   "'; expected one of the registered avoiders: " + RegisteredAvoiderNames());
 }
 
 }  // namespace oabench

@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct AvoiderEntry {
 
 // The registered avoiders in alphabetical order: one explicit table, no static registration.
 std::span<const AvoiderEntry> AvoiderRegistry();
+
+// The registered avoiders' names, comma-separated, as an unknown name's message lists them.
+std::string RegisteredAvoiderNames();
 
 // Creates an avoider by name. Throws InputError listing the valid names for an unknown one, and
 // for a bad assignment one that starts "avoider 'NAME': " and then says which key and why.

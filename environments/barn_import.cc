@@ -70,7 +70,6 @@ std::vector<double> Numbers(std::string_view text, const std::string& where) {
   return values;
 }
 
-
 }  // namespace
 
 std::string BarnFolder() {

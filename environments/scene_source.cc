@@ -44,15 +44,6 @@ const std::array kGenerators = {
                         &GenerateFromAssignments<UTrapParameters, &GenerateUTrap>},
 };
 
-std::string NamesOf() {
-  std::string names;
-  for (const SceneGeneratorEntry& entry : kGenerators) {
-    if (!names.empty()) names += ", ";
-    names += entry.name;
-  }
-  return names;
-}
-
 template <class T>
 bool ParseWhole(std::string_view text, T* value) {
   if (text.empty()) return false;
@@ -130,7 +121,7 @@ SceneSource ParseSceneSource(const std::string& text) {
   const SceneGeneratorEntry* entry = FindSceneGenerator(source.generator);
   if (entry == nullptr) {
     Fail(text, "unknown scene generator '" + source.generator +
-                   "'; expected one of the generators: " + NamesOf());
+                   "'; expected one of the generators: " + SceneGeneratorNames());
   }
   const std::vector<GeneratorParameterInfo> infos = entry->parameters();
   bool seed_given = false;
@@ -185,7 +176,7 @@ Scene BuildScene(const SceneSource& source) {
       const SceneGeneratorEntry* entry = FindSceneGenerator(source.generator);
       if (entry == nullptr) {
         throw InputError("scene generator '" + source.generator +
-                         "': unknown; valid generators: " + NamesOf());
+                         "': unknown; valid generators: " + SceneGeneratorNames());
       }
       Scene scene;
       try {
@@ -201,6 +192,14 @@ Scene BuildScene(const SceneSource& source) {
 }
 
 std::span<const SceneGeneratorEntry> SceneGenerators() { return kGenerators; }
+
+std::string SceneGeneratorNames() {
+  std::string names;
+  for (const SceneGeneratorEntry& entry : kGenerators) {
+    names += (names.empty() ? "" : ", ") + std::string(entry.name);
+  }
+  return names;
+}
 
 const SceneGeneratorEntry* FindSceneGenerator(std::string_view name) {
   for (const SceneGeneratorEntry& entry : kGenerators) {

@@ -62,6 +62,9 @@ struct SceneGeneratorEntry {
 // Every registered generator, alphabetical by name.
 std::span<const SceneGeneratorEntry> SceneGenerators();
 
+// Their names, comma-separated, as an unknown name's message lists them.
+std::string SceneGeneratorNames();
+
 // The entry called `name`, or nullptr.
 const SceneGeneratorEntry* FindSceneGenerator(std::string_view name);
 

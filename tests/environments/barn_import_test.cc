@@ -3,7 +3,6 @@
 #include "environments/barn_import.h"
 
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cstdlib>

@@ -4,6 +4,8 @@
 // and nothing written (the case's {out} folder stays empty, the inputs' folder unchanged). And
 // tests/README.md's table of these messages is the one the binary prints today:
 // scripts/bad-input-table rewrites it (OABENCH_UPDATE_BAD_INPUT_TABLE=1 makes this test do so).
+// The table writes the registries' lists of names as placeholders, so that registering an
+// avoider or a generator changes no line of it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/registry.h"
+#include "environments/scene_source.h"
 #include "tests/experiments/spawned_process.h"
 
 namespace oabench {
@@ -131,6 +135,39 @@ std::vector<Outcome> RunAll(const std::vector<Case>& cases, const fs::path& scra
 
 std::string MarkdownCell(const std::string& text) { return Replace(text, "|", "\\|"); }
 
+// A message as the table shows it: the registries' lists of names as placeholders.
+std::string TableMessage(const std::string& message) {
+  return Replace(Replace(message, RegisteredAvoiderNames(), "{registered avoiders}"),
+                 SceneGeneratorNames(), "{scene generators}");
+}
+
+// The lines of one table missing from the other, at most `limit` of each, "-" for a stale line
+// of `current` and "+" for a line it lacks: a short diff whatever the size of the table.
+std::string TableDiff(const std::string& current, const std::string& today, std::size_t limit) {
+  const std::vector<std::string> old_lines = Split(current, '\n');
+  const std::vector<std::string> new_lines = Split(today, '\n');
+  const std::set<std::string> old_set(old_lines.begin(), old_lines.end());
+  const std::set<std::string> new_set(new_lines.begin(), new_lines.end());
+  std::string diff;
+  const auto add = [&](const std::vector<std::string>& lines, const std::set<std::string>& other,
+                       const char* sign) {
+    std::size_t shown = 0, missing = 0;
+    for (const std::string& line : lines) {
+      if (other.count(line) != 0) continue;
+      ++missing;
+      if (shown < limit) {
+        diff += std::string(sign) + " " + line + "\n";
+        ++shown;
+      }
+    }
+    if (missing > shown)
+      diff += std::string(sign) + " ... and " + std::to_string(missing - shown) + " more\n";
+  };
+  add(old_lines, new_set, "-");
+  add(new_lines, old_set, "+");
+  return diff.empty() ? "(the same lines in another order)\n" : diff;
+}
+
 TEST(BadInputs, EveryCaseExitsTwoNamesThePlaceAndWritesNothing) {
   const std::vector<Case> cases = ReadCases();
   ASSERT_GE(cases.size(), 100u);
@@ -180,7 +217,7 @@ TEST(BadInputs, EveryCaseExitsTwoNamesThePlaceAndWritesNothing) {
       ADD_FAILURE() << "left behind: " << entry.path();
     }
     table += "| `" + c.name + "` | `oabench " + MarkdownCell(c.arguments) + "` | " +
-             MarkdownCell(message) + " |\n";
+             MarkdownCell(TableMessage(message)) + " |\n";
   }
   EXPECT_EQ(Listing(kInputs), inputs_before) << "a case wrote into tests/bad_inputs/";
   fs::remove_all(scratch);
@@ -199,8 +236,11 @@ TEST(BadInputs, EveryCaseExitsTwoNamesThePlaceAndWritesNothing) {
     std::cout << "rewrote the bad-input table in " << kReadme << "\n";
     return;
   }
-  EXPECT_EQ(current, table) << "tests/README.md's bad-input table is out of date: run "
-                               "scripts/bad-input-table";
+  if (current != table) {
+    ADD_FAILURE() << "tests/README.md's bad-input table is out of date: run "
+                     "scripts/bad-input-table\n"
+                  << TableDiff(current, table, 5);
+  }
 }
 
 // Every file under tests/bad_inputs/ is used by a case, so that none sits there untried.

@@ -29,7 +29,7 @@ Scene OpenScene() {
 
 TEST(Episode, StraightReachesTheGoalInFreeSpace) {
   SimulatedWorld world(OpenScene());
-  StraightAvoider straight;
+  StraightAvoider straight({});
   const EpisodeTrace trace = RunEpisode(world, straight, {});
   EXPECT_EQ(trace.outcome, EpisodeOutcome::kSuccess);
   // 5 m less the 0.3 m tolerance, along a straight line at v_max = 0.3 m/s.
@@ -43,7 +43,7 @@ TEST(Episode, StraightCollidesWithAWall) {
   Scene scene = OpenScene();
   scene.obstacles.push_back(Box({2.5, 0, 1.5}, {0.2, 4, 3}));
   SimulatedWorld world(scene);
-  StraightAvoider straight;
+  StraightAvoider straight({});
   EpisodeOptions options;
   options.slow_down = false;
   const EpisodeTrace trace = RunEpisode(world, straight, options);
@@ -60,7 +60,7 @@ TEST(Episode, Thesis_Section3_4_SlowDownStopsStraightShortOfAWall) {
   scene.obstacles.push_back(Box({2.5, 0, 1.5}, {0.2, 4, 3}));
   scene.time_limit_s = 30;
   SimulatedWorld world(scene);
-  StraightAvoider straight;
+  StraightAvoider straight({});
   const EpisodeTrace trace = RunEpisode(world, straight, {});
   EXPECT_EQ(trace.outcome, EpisodeOutcome::kTimeout);
   EXPECT_GT(trace.min_clearance_m, 0.0);
@@ -141,7 +141,7 @@ TEST(Episode, SameSeedGivesTheSameNoisyEpisode) {
   scene.sensor.noise_stddev_m = 0.05;
   scene.sensor.dropout_probability = 0.1;
   SimulatedWorld world(scene);
-  StraightAvoider straight;
+  StraightAvoider straight({});
   EpisodeOptions options;
   options.seed = 42;
   const EpisodeTrace a = RunEpisode(world, straight, options);
@@ -164,7 +164,7 @@ TEST(Episode, IdealHolonomicGoesStraightToAGoalBehind) {
   Scene scene = OpenScene();
   scene.goal_position_W = {-1.5, 0, 1.5};  // behind the start heading
   SimulatedWorld world(scene);
-  StraightAvoider straight;
+  StraightAvoider straight({});
   EpisodeOptions options;
   options.motion_law = MotionLawKind::kIdealHolonomic;
   const EpisodeTrace holonomic = RunEpisode(world, straight, options);
