@@ -21,6 +21,7 @@ add_library(oabench_experiments
   suite_outputs.cc
   suite_results.cc
   suite_runner.cc
+  suite_timings.cc
   summary.cc
   trace_writer.cc
 )

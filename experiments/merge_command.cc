@@ -10,6 +10,7 @@
 #include "experiments/suite.h"
 #include "experiments/suite_outputs.h"
 #include "experiments/suite_results.h"
+#include "experiments/suite_timings.h"
 
 namespace oabench {
 
@@ -19,9 +20,9 @@ constexpr const char* kMergeHelp = R"(usage: oabench merge DIR... --out DIR
 
 Merges the output folders of `oabench run --shard I/N` (or of interrupted runs) into one result
 set, identical to an unsharded run: DIR/episodes.csv with one header and the rows in the
-canonical episode order (a key present twice is kept once), the traces, summary.md (printed),
-summary.csv, summary.tex and the plots. Every input must hold the same suite. Exit 2 for bad
-input.
+canonical episode order (a key present twice is kept once), the traces, the wall-clock times of
+DIR/timings/ (those the inputs have), summary.md, summary.csv, summary.tex (the headline columns
+printed) and the plots. Every input must hold the same suite. Exit 2 for bad input.
 
 options:
   --out DIR      the merged folder (created if missing); one of the inputs merges in place,
@@ -57,6 +58,7 @@ int RunMergeCommand(std::vector<std::string> arguments) {
 
   // Everything is read and checked before anything is written.
   std::vector<CsvRow> rows;
+  std::vector<CsvRow> timings;  // the inputs' wall-clock times, where they have them
   EpisodesHeader first;
   std::string digest, digest_input;  // the first input that recorded a suite digest
   for (std::size_t i = 0; i < inputs.size(); ++i) {
@@ -87,8 +89,12 @@ int RunMergeCommand(std::vector<std::string> arguments) {
                        "limits changed between the runs");
     }
     for (CsvRow& row : file.rows) rows.push_back(std::move(row));
+    for (CsvRow& row : ReadTimingRows(TimingsFolder(inputs[i]) + "/episodes.csv")) {
+      timings.push_back(std::move(row));
+    }
   }
   rows = CanonicalRows(std::move(rows));
+  timings = TimingsOfEpisodes(std::move(timings), rows);
 
   std::error_code error;
   // Into one of the inputs: merged in place (its rows are among the merged ones). Any other
@@ -99,9 +105,9 @@ int RunMergeCommand(std::vector<std::string> arguments) {
     MoveEarlierResultsAside(*out_dir, "oabench merge", "--out", "choose another --out");
   }
   CreateResultsFolder(*out_dir, "--out");
-  // Traces and the scenes' geometry (for the plots), each file copied whole or not at all; the
-  // temporaries of a killed run or merge are neither copied nor left behind.
-  for (const char* sub : {"traces", "scenes"}) {
+  // Traces, their step times and the scenes' geometry (for the plots), each file copied whole or
+  // not at all; the temporaries of a killed run or merge are neither copied nor left behind.
+  for (const char* sub : {"traces", "scenes", "timings/traces"}) {
     const fs::path target = fs::path(*out_dir) / sub;
     RemoveStaleTemporaries(target.string());
     for (const std::string& input : inputs) {
@@ -117,10 +123,13 @@ int RunMergeCommand(std::vector<std::string> arguments) {
     }
   }
   RemoveStaleTemporaries(*out_dir);
+  RemoveStaleTemporaries(TimingsFolder(*out_dir));
   EpisodesHeader header =
       MakeEpisodesHeader(first.suite, first.suite_file, first.episodes,
                          rows.size() == first.episodes ? "all" : "merged (incomplete)");
   header.suite_digest = digest;
+  CreateResultsFolder(TimingsFolder(*out_dir), "--out");
+  WriteTimingsFile(TimingsFolder(*out_dir) + "/episodes.csv", timings);
   WriteEpisodesFile(*out_dir + "/episodes.csv", header, rows);
   if (rows.size() != first.episodes) {
     std::cerr << "warning: " << rows.size() << " of " << first.episodes

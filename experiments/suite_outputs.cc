@@ -2,10 +2,10 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "experiments/atomic_file.h"
 #include "experiments/python_plot.h"
+#include "experiments/suite_timings.h"
 #include "experiments/summary.h"
 
 namespace oabench {
@@ -19,8 +19,13 @@ void FinishResultSet(const std::string& dir, const std::vector<CsvRow>& rows, co
   inputs.suite_name = suite_name;
   inputs.expected_episodes = expected_episodes;
   WriteSummaryFiles(dir, inputs);
-  std::ifstream summary(dir + "/summary.md");
-  out << summary.rdbuf();
+  const std::vector<CsvRow> timings =
+      TimingsOfEpisodes(ReadTimingRows(TimingsFolder(dir) + "/episodes.csv"), rows);
+  if (!timings.empty()) {
+    WriteFileAtomically(TimingsFolder(dir) + "/summary.csv",
+                        [&](std::ostream& csv) { WriteTimingSummaryCsv(rows, timings, csv); });
+  }
+  WriteSummaryTerminal(inputs, dir + "/summary.md", out);
   out.flush();
   if (!plots) return;
   const std::string script = PlotScriptsFolder() + "/plot_suite.py";

@@ -10,9 +10,10 @@
 namespace oabench {
 
 // What `oabench run` and `oabench merge` do once DIR/episodes.csv is complete: summary.md, .csv
-// and .tex, then the plots (experiments/plots/plot_suite.py) when `plots` is set and python3 is
-// there. A plotting failure is a warning on `log`, never an error: the results are on disk.
-// Prints summary.md on `out`.
+// and .tex, timings/summary.csv (when there are timings), then the plots
+// (experiments/plots/plot_suite.py) when `plots` is set and python3 is there. A plotting failure
+// is a warning on `log`, never an error: the results are on disk. Prints the summary's headline
+// columns on `out` (WriteSummaryTerminal).
 void FinishResultSet(const std::string& dir, const std::vector<CsvRow>& rows, const Suite* suite,
                      const std::string& suite_name, std::size_t expected_episodes, bool plots,
                      std::ostream& out, std::ostream& log);

@@ -1,11 +1,10 @@
 #include "experiments/suite_results.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
-#include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -17,27 +16,7 @@
 
 namespace oabench {
 
-namespace {
-
-const std::vector<std::string> kTimingColumns = {
-    "step_time_us_mean", "step_time_us_p50", "step_time_us_p99", "step_time_us_max", "wall_time_s"};
-
-std::string HostName() {
-  char name[256] = {};
-  if (::gethostname(name, sizeof(name) - 1) != 0) return "unknown";
-  return name;
-}
-
-std::string UtcNow() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof(text), "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 const std::vector<std::string>& EpisodeColumns() {
   static const std::vector<std::string> columns = {"episode",
@@ -78,18 +57,9 @@ const std::vector<std::string>& EpisodeColumns() {
                                                    "goal_deviation_beyond_45_fraction",
                                                    "goal_deviation_beyond_90_fraction",
                                                    "progress_after_detour_m",
-                                                   "step_time_us_mean",
-                                                   "step_time_us_p50",
-                                                   "step_time_us_p99",
-                                                   "step_time_us_max",
-                                                   "wall_time_s",
                                                    "trace_file",
                                                    "error"};
   return columns;
-}
-
-bool IsTimingColumn(std::string_view column) {
-  return std::find(kTimingColumns.begin(), kTimingColumns.end(), column) != kTimingColumns.end();
 }
 
 std::size_t ColumnIndex(std::string_view column) {
@@ -170,8 +140,6 @@ EpisodesHeader MakeEpisodesHeader(std::string suite, std::string suite_file, std
   header.suite = std::move(suite);
   header.suite_file = std::move(suite_file);
   header.version = OABENCH_VERSION;
-  header.host = HostName();
-  header.date = UtcNow();
   header.episodes = episodes;
   header.shard = std::move(shard);
   return header;
@@ -182,32 +150,27 @@ void WriteEpisodesHeader(const EpisodesHeader& header, std::ostream& out) {
       << "# suite: " << header.suite << "\n"
       << "# suite_file: " << header.suite_file << "\n"
       << "# version: " << header.version << "\n"
-      << "# host: " << header.host << "\n"
-      << "# date: " << header.date << "\n"
       << "# episodes: " << header.episodes << "\n"
       << "# shard: " << header.shard << "\n"
       << "# suite_digest: " << header.suite_digest << "\n"
-      << "# timing_columns: ";
-  for (std::size_t i = 0; i < kTimingColumns.size(); ++i) {
-    out << (i > 0 ? "," : "") << kTimingColumns[i];
-  }
-  out << "\n" << FormatCsvLine(EpisodeColumns());
+      << FormatCsvLine(EpisodeColumns());
 }
 
-EpisodesFile ReadEpisodesFile(const std::string& path) {
+CsvTable ReadCsvTable(const std::string& path, const std::vector<std::string>& columns) {
+  const std::string name = std::filesystem::path(path).filename().string();
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": expected a readable episodes.csv, got none");
+  if (!in) throw InputError(path + ": expected a readable " + name + ", got none");
   std::ostringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
-  EpisodesFile file;
+  CsvTable table;
   bool header_row_seen = false;
   std::size_t start = 0;
   while (start < text.size()) {
     const std::size_t end = text.find('\n', start);
     if (end == std::string::npos) {
       // No line break: the writer was killed mid-row. The row is incomplete; drop it.
-      file.dropped_truncated = true;
+      table.dropped_truncated = true;
       break;
     }
     const std::string_view line(text.data() + start, end - start);
@@ -216,43 +179,53 @@ EpisodesFile ReadEpisodesFile(const std::string& path) {
     if (line[0] == '#') {
       const std::size_t colon = line.find(": ");
       if (colon == std::string_view::npos) continue;
-      const std::string key(line.substr(2, colon - 2));
-      const std::string value(line.substr(colon + 2));
-      if (key == "suite") file.header.suite = value;
-      if (key == "suite_file") file.header.suite_file = value;
-      if (key == "version") file.header.version = value;
-      if (key == "host") file.header.host = value;
-      if (key == "date") file.header.date = value;
-      if (key == "episodes") file.header.episodes = std::strtoull(value.c_str(), nullptr, 10);
-      if (key == "shard") file.header.shard = value;
-      if (key == "suite_digest") file.header.suite_digest = value;
+      table.notes[std::string(line.substr(2, colon - 2))] = std::string(line.substr(colon + 2));
       continue;
     }
     std::optional<CsvRow> cells = ParseCsvLine(line);
     if (!header_row_seen) {
-      if (!cells || *cells != EpisodeColumns()) {
-        throw InputError(path +
-                         ": expected the episodes.csv columns of this oabench version, got a "
-                         "different header row (use a fresh --out folder)");
+      if (!cells || *cells != columns) {
+        throw InputError(path + ": expected the " + name +
+                         " columns of this oabench version, got a different header row (use a "
+                         "fresh --out folder)");
       }
       header_row_seen = true;
       continue;
     }
-    if (!cells || cells->size() != EpisodeColumns().size()) {
-      ++file.dropped_malformed;
+    if (!cells || cells->size() != columns.size()) {
+      ++table.dropped_malformed;
       continue;
     }
-    file.rows.push_back(std::move(*cells));
+    table.rows.push_back(std::move(*cells));
   }
-  if (!header_row_seen && !file.rows.empty()) {
+  if (!header_row_seen && !table.rows.empty()) {
     throw InputError(path + ": expected a header row, got none");
   }
+  return table;
+}
+
+EpisodesFile ReadEpisodesFile(const std::string& path) {
+  CsvTable table = ReadCsvTable(path, EpisodeColumns());
+  EpisodesFile file;
+  const auto note = [&](const char* key) {
+    const auto it = table.notes.find(key);
+    return it == table.notes.end() ? std::string() : it->second;
+  };
+  file.header.suite = note("suite");
+  file.header.suite_file = note("suite_file");
+  file.header.version = note("version");
+  file.header.episodes = std::strtoull(note("episodes").c_str(), nullptr, 10);
+  file.header.shard = note("shard");
+  file.header.suite_digest = note("suite_digest");
+  file.rows = std::move(table.rows);
+  file.dropped_truncated = table.dropped_truncated;
+  file.dropped_malformed = table.dropped_malformed;
   return file;
 }
 
 std::vector<CsvRow> CanonicalRows(std::vector<CsvRow> rows) {
-  const std::size_t episode = ColumnIndex("episode");
-  const std::size_t key = ColumnIndex("key");
+  const std::size_t episode = 0;  // every results table starts with `episode, key`
+  const std::size_t key = 1;
   std::stable_sort(rows.begin(), rows.end(), [&](const CsvRow& a, const CsvRow& b) {
     return std::strtoull(a[episode].c_str(), nullptr, 10) <
            std::strtoull(b[episode].c_str(), nullptr, 10);
@@ -277,8 +250,22 @@ const std::string& Cell(const CsvRow& row, std::string_view column) {
   return row.at(ColumnIndex(column));
 }
 
+std::string NumberCell(double value) {
+  if (!std::isfinite(value)) return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.9g", value);
+  return text;
+}
+
+std::string NumberCell(const std::optional<double>& value) {
+  return value ? NumberCell(*value) : std::string();
+}
+
 std::optional<double> CellNumber(const CsvRow& row, std::string_view column) {
-  const std::string& text = Cell(row, column);
+  return ParseNumberCell(Cell(row, column));
+}
+
+std::optional<double> ParseNumberCell(const std::string& text) {
   if (text.empty()) return std::nullopt;
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);

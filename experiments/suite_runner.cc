@@ -24,6 +24,7 @@
 #include "experiments/episode_runner.h"
 #include "experiments/scene_geometry_json.h"
 #include "experiments/suite_results.h"
+#include "experiments/suite_timings.h"
 #include "experiments/trace_writer.h"
 #include "metrics/episode_trace.h"
 
@@ -32,16 +33,6 @@ namespace oabench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string Number(double value) {
-  if (!std::isfinite(value)) return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.9g", value);
-  return text;
-}
-std::string Number(const std::optional<double>& value) {
-  return value ? Number(*value) : std::string();
-}
 
 // A file name for the key: readable, and unique through a hash suffix.
 // A file name for `key` (an episode key or a scene id): its characters kept where safe, '_'
@@ -101,41 +92,42 @@ CsvRow IdentityRow(const Suite& suite, const SuiteEpisode& episode, const Scene*
   return row;
 }
 
+// The episode's metrics into its row, and the avoider's compute times into its timings row.
 void FillMetrics(const EpisodeTrace& trace, const Scene& scene, const EpisodeReference& reference,
-                 CsvRow* row) {
+                 CsvRow* row, CsvRow* timing) {
   const auto set = [&](std::string_view column, std::string value) {
     (*row)[ColumnIndex(column)] = std::move(value);
   };
   const EpisodeMetrics m = ComputeEpisodeMetrics(trace, reference.context);
   set("outcome", std::string(ToString(trace.outcome)));
   set("reference_status", reference.path.solved ? "solved" : "unsolvable");
-  set("time_s", Number(m.time_s));
+  set("time_s", NumberCell(m.time_s));
   set("steps", std::to_string(m.steps));
-  set("path_length_m", Number(m.path_length_m));
-  set("mean_speed_mps", Number(m.mean_speed_mps));
-  set("min_clearance_m", Number(m.min_clearance_m));
-  set("final_goal_distance_m", Number((trace.end_position_W - scene.goal_position_W).norm()));
-  set("reference_length_m", Number(reference.context.reference_length_m));
-  set("path_length_ratio", Number(m.efficiency.path_length_ratio));
-  set("oscillation", Number(m.oscillation_headline()));
-  set("goal_deviation_max_deg", Number(m.goal_deviation_max_deg));
-  set("toward_obstacle_fraction", Number(m.safety.toward_obstacle_fraction));
-  set("time_to_goal_s", Number(m.efficiency.time_to_goal_s));
-  set("barn_score", Number(m.efficiency.barn_score));
-  set("inside_security_distance_fraction", Number(m.safety.inside_security_distance_fraction));
+  set("path_length_m", NumberCell(m.path_length_m));
+  set("mean_speed_mps", NumberCell(m.mean_speed_mps));
+  set("min_clearance_m", NumberCell(m.min_clearance_m));
+  set("final_goal_distance_m", NumberCell((trace.end_position_W - scene.goal_position_W).norm()));
+  set("reference_length_m", NumberCell(reference.context.reference_length_m));
+  set("path_length_ratio", NumberCell(m.efficiency.path_length_ratio));
+  set("oscillation", NumberCell(m.oscillation_headline()));
+  set("goal_deviation_max_deg", NumberCell(m.goal_deviation_max_deg));
+  set("toward_obstacle_fraction", NumberCell(m.safety.toward_obstacle_fraction));
+  set("time_to_goal_s", NumberCell(m.efficiency.time_to_goal_s));
+  set("barn_score", NumberCell(m.efficiency.barn_score));
+  set("inside_security_distance_fraction", NumberCell(m.safety.inside_security_distance_fraction));
   set("azimuth_reversals", std::to_string(m.oscillation.azimuth_reversals));
   set("elevation_reversals", std::to_string(m.oscillation.elevation_reversals));
-  set("direction_change_deg_per_step", Number(m.oscillation.direction_change_deg_per_step));
-  set("direction_change_deg_per_m", Number(m.oscillation.direction_change_deg_per_m));
-  set("high_frequency_turn_fraction", Number(m.oscillation.high_frequency_turn_fraction));
-  set("goal_deviation_mean_deg", Number(m.goal.deviation_mean_deg));
-  set("goal_deviation_beyond_45_fraction", Number(m.goal.beyond_45_deg_fraction));
-  set("goal_deviation_beyond_90_fraction", Number(m.goal.beyond_90_deg_fraction));
-  set("progress_after_detour_m", Number(m.goal.progress_after_detour_m));
-  set("step_time_us_mean", Number(m.step_time_us_mean));
-  set("step_time_us_p50", Number(m.compute.p50_us));
-  set("step_time_us_p99", Number(m.step_time_us_p99));
-  set("step_time_us_max", Number(m.compute.max_us));
+  set("direction_change_deg_per_step", NumberCell(m.oscillation.direction_change_deg_per_step));
+  set("direction_change_deg_per_m", NumberCell(m.oscillation.direction_change_deg_per_m));
+  set("high_frequency_turn_fraction", NumberCell(m.oscillation.high_frequency_turn_fraction));
+  set("goal_deviation_mean_deg", NumberCell(m.goal.deviation_mean_deg));
+  set("goal_deviation_beyond_45_fraction", NumberCell(m.goal.beyond_45_deg_fraction));
+  set("goal_deviation_beyond_90_fraction", NumberCell(m.goal.beyond_90_deg_fraction));
+  set("progress_after_detour_m", NumberCell(m.goal.progress_after_detour_m));
+  SetTiming(timing, "step_time_us_mean", m.step_time_us_mean);
+  SetTiming(timing, "step_time_us_p50", m.compute.p50_us);
+  SetTiming(timing, "step_time_us_p99", m.step_time_us_p99);
+  SetTiming(timing, "step_time_us_max", m.compute.max_us);
   if (trace.outcome == EpisodeOutcome::kError) set("error", trace.error);
 }
 
@@ -194,14 +186,16 @@ class SharedRun {
  public:
   SharedRun(const Suite& suite, const std::vector<SuiteEpisode>& episodes,
             const std::vector<std::size_t>& todo, std::vector<std::optional<Scene>> scenes,
-            std::ofstream& csv, std::string traces_dir, const AvoiderFactory& factory,
-            Progress& progress, std::size_t already_done)
+            std::ofstream& csv, std::ofstream& timings_csv, std::string out_dir, bool traces,
+            const AvoiderFactory& factory, Progress& progress, std::size_t already_done)
       : suite_(suite),
         episodes_(episodes),
         todo_(todo),
         scenes_(std::move(scenes)),
         csv_(csv),
-        traces_dir_(std::move(traces_dir)),
+        timings_csv_(timings_csv),
+        out_dir_(std::move(out_dir)),
+        traces_(traces),
         factory_(factory),
         progress_(progress),
         done_(already_done),
@@ -216,6 +210,7 @@ class SharedRun {
       const SuiteEpisode& episode = episodes_[todo_[next]];
       const Scene& scene = *scenes_[episode.scene];
       CsvRow row = IdentityRow(suite_, episode, &scene);
+      CsvRow timing = NewTimingRow(Cell(row, "episode"), episode.key);
       double simulated_s = 0.0;
       const auto started = Clock::now();
       bool error = false;
@@ -240,15 +235,18 @@ class SharedRun {
         options.time_limit_s =
             EpisodeTimeLimit(suite_, suite_.scenes[episode.scene], reference_time_s);
         row[ColumnIndex("time_limit_s")] =
-            Number(options.time_limit_s.value_or(scene.time_limit_s));
+            NumberCell(options.time_limit_s.value_or(scene.time_limit_s));
         const EpisodeTrace trace = RunEpisode(*world, *avoider, options);
         simulated_s = trace.end_time_s;
-        FillMetrics(trace, scene, reference, &row);
+        FillMetrics(trace, scene, reference, &row, &timing);
         error = trace.outcome == EpisodeOutcome::kError;
-        if (!traces_dir_.empty()) {
+        if (traces_) {
           const std::string name = TraceFileName(episode.key);
-          WriteFileAtomically(traces_dir_ + "/" + name,
-                              [&](std::ostream& out) { WriteTraceCsv(trace, out); });
+          WriteFileAtomically(out_dir_ + "/traces/" + name, [&](std::ostream& out) {
+            WriteTraceCsv(trace, out, ComputeTimeColumn::kLeftOut);
+          });
+          WriteFileAtomically(TimingsFolder(out_dir_) + "/traces/" + name,
+                              [&](std::ostream& out) { WriteStepTimesCsv(trace, out); });
           row[ColumnIndex("trace_file")] = "traces/" + name;
         }
       } catch (const std::exception& e) {
@@ -257,11 +255,11 @@ class SharedRun {
         row = IdentityRow(suite_, episode, &scene);
         row[ColumnIndex("outcome")] = "error";
         row[ColumnIndex("error")] = e.what();
+        timing = NewTimingRow(Cell(row, "episode"), episode.key);
         error = true;
       }
-      row[ColumnIndex("wall_time_s")] =
-          Number(std::chrono::duration<double>(Clock::now() - started).count());
-      Append(row, error, simulated_s);
+      FinishTimingRow(&timing, std::chrono::duration<double>(Clock::now() - started).count());
+      Append(row, timing, error, simulated_s);
     }
   }
 
@@ -295,10 +293,15 @@ class SharedRun {
     return future.get();
   }
 
-  void Append(const CsvRow& row, bool error, double simulated_s) {
+  void Append(const CsvRow& row, const CsvRow& timing, bool error, double simulated_s) {
     const std::string line = FormatCsvLine(row);
+    const std::string timing_line = FormatCsvLine(timing);
     std::lock_guard<std::mutex> lock(output_mutex_);
-    // One write of a whole line, flushed: a kill leaves at most a truncated last line.
+    // One write of a whole line, flushed: a kill leaves at most a truncated last line. The
+    // timings first: a kill between the two leaves a timings row without its episode, which
+    // --resume drops as it runs the episode again.
+    timings_csv_.write(timing_line.data(), static_cast<std::streamsize>(timing_line.size()));
+    timings_csv_.flush();
     csv_.write(line.data(), static_cast<std::streamsize>(line.size()));
     csv_.flush();
     ++done_;
@@ -312,7 +315,9 @@ class SharedRun {
   const std::vector<std::size_t>& todo_;
   const std::vector<std::optional<Scene>> scenes_;
   std::ofstream& csv_;
-  std::string traces_dir_;
+  std::ofstream& timings_csv_;
+  std::string out_dir_;
+  bool traces_;
   const AvoiderFactory& factory_;
   Progress& progress_;
   std::atomic<std::size_t> next_{0};
@@ -375,6 +380,8 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
   std::map<std::string, std::size_t> index_of_key;
   for (const SuiteEpisode& e : episodes) index_of_key.emplace(e.key, e.index);
   std::vector<CsvRow> kept;
+  const std::string timings_path = TimingsFolder(options.out_dir) + "/episodes.csv";
+  std::vector<CsvRow> kept_timings;
   if (options.resume && fs::exists(csv_path, error)) {
     EpisodesFile existing = ReadEpisodesFile(csv_path);
     if (!existing.header.suite.empty() && existing.header.suite != suite.name) {
@@ -420,6 +427,8 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
       kept.push_back(std::move(row));
     }
     kept = CanonicalRows(std::move(kept));
+    // Their wall-clock times, where the folder has them (it need not: timings/ is not committed).
+    kept_timings = TimingsOfEpisodes(ReadTimingRows(timings_path), kept);
     if (existing.dropped_truncated) log << "resume: dropped a truncated last line\n";
     if (existing.dropped_malformed > 0) {
       log << "resume: dropped " << existing.dropped_malformed << " malformed rows\n";
@@ -493,16 +502,23 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
                             "pass --resume or choose another --out");
   }
   CreateResultsFolder(options.out_dir, "--out");
+  CreateResultsFolder(TimingsFolder(options.out_dir), "--out");
   // Temporaries of a killed earlier run (the folder is being resumed or was just created).
-  for (const char* sub : {"", "/traces", "/scenes"}) RemoveStaleTemporaries(options.out_dir + sub);
-  // The file is rewritten with the kept rows (dropping a truncated line), then appended to.
+  for (const std::string& sub :
+       {options.out_dir, options.out_dir + "/traces", options.out_dir + "/scenes",
+        TimingsFolder(options.out_dir), TimingsFolder(options.out_dir) + "/traces"}) {
+    RemoveStaleTemporaries(sub);
+  }
+  // The files are rewritten with the kept rows (dropping a truncated line), then appended to.
   WriteEpisodesFile(csv_path, header, kept);
+  WriteTimingsFile(timings_path, kept_timings);
   std::ofstream csv(csv_path, std::ios::binary | std::ios::app);
   if (!csv) throw InputError(csv_path + ": cannot open for appending");
-  std::string traces_dir;
+  std::ofstream timings_csv(timings_path, std::ios::binary | std::ios::app);
+  if (!timings_csv) throw InputError(timings_path + ": cannot open for appending");
   if (suite.keep_traces) {
-    traces_dir = options.out_dir + "/traces";
-    fs::create_directories(traces_dir, error);
+    fs::create_directories(options.out_dir + "/traces", error);
+    fs::create_directories(TimingsFolder(options.out_dir) + "/traces", error);
     // The scenes' geometry beside the traces, so the plots can draw the obstacles under the
     // trajectories (experiments/plots/plot_suite.py). Small: the suites' scenes are primitives.
     const std::string scenes_dir = options.out_dir + "/scenes";
@@ -519,16 +535,19 @@ SuiteRunResult RunSuite(const Suite& suite, const SuiteRunOptions& options,
       std::max(1, std::min<int>(options.jobs > 0 ? options.jobs : cores,
                                 static_cast<int>(std::max<std::size_t>(1, todo.size()))));
   Progress progress(log, shard.size(), options.progress, options.log == nullptr && ::isatty(2));
-  SharedRun run(suite, episodes, todo, std::move(scenes), csv, traces_dir, factory, progress,
-                already_done);
+  SharedRun run(suite, episodes, todo, std::move(scenes), csv, timings_csv, options.out_dir,
+                suite.keep_traces, factory, progress, already_done);
   std::vector<std::thread> workers;
   for (int j = 0; j < jobs; ++j) workers.emplace_back([&run] { run.Work(); });
   for (std::thread& worker : workers) worker.join();
   csv.close();
+  timings_csv.close();
 
   // The canonical order, whatever order the workers finished in.
   EpisodesFile finished = ReadEpisodesFile(csv_path);
-  WriteEpisodesFile(csv_path, header, CanonicalRows(std::move(finished.rows)));
+  const std::vector<CsvRow> rows = CanonicalRows(std::move(finished.rows));
+  WriteEpisodesFile(csv_path, header, rows);
+  WriteTimingsFile(timings_path, TimingsOfEpisodes(ReadTimingRows(timings_path), rows));
 
   SuiteRunResult result;
   result.in_shard = shard.size();

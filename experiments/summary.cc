@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "experiments/atomic_file.h"
+#include "experiments/suite_timings.h"
 
 namespace oabench {
 
@@ -33,6 +34,13 @@ std::string Fixed(const std::optional<double>& value, int digits) {
   if (!value) return "-";
   char text[32];
   std::snprintf(text, sizeof(text), "%.*f", digits, *value);
+  return text;
+}
+// A summary.csv number: 6 significant digits, "" for none.
+std::string CsvNumber(const std::optional<double>& v) {
+  if (!v) return std::string();
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.6g", *v);
   return text;
 }
 std::string Percent(double share) {
@@ -111,6 +119,53 @@ std::vector<PublishedLine> PublishedLines(const SummaryInputs& inputs) {
   return lines;
 }
 
+// Unsolvable scenes: no reference path, so neither success nor failure says much.
+struct UnsolvableScene {
+  std::string scene;
+  int episodes = 0;
+  int successes = 0;
+};
+std::vector<UnsolvableScene> UnsolvableScenes(const std::vector<CsvRow>& rows) {
+  std::vector<UnsolvableScene> scenes;
+  std::map<std::string, std::size_t> index;
+  for (const CsvRow& row : rows) {
+    if (Cell(row, "reference_status") != "unsolvable") continue;
+    const std::string& scene = Cell(row, "scene");
+    const auto [it, added] = index.emplace(scene, scenes.size());
+    if (added) scenes.push_back({scene});
+    ++scenes[it->second].episodes;
+    scenes[it->second].successes += Cell(row, "outcome") == "success";
+  }
+  return scenes;
+}
+
+// `text` cut to `width` characters, the last one '~' when it was longer.
+std::string Fit(const std::string& text, std::size_t width) {
+  if (text.size() <= width) return text;
+  return text.substr(0, width - 1) + "~";
+}
+
+// Rows of cells as lines, each column padded to its widest cell and aligned as `align` says
+// ('l' left, 'r' right, one letter per column), columns two spaces apart, after `indent`.
+std::vector<std::string> Columns(const std::vector<std::vector<std::string>>& table,
+                                 const std::string& align, const std::string& indent) {
+  std::vector<std::size_t> widths(align.size(), 0);
+  for (const std::vector<std::string>& row : table) {
+    for (std::size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], row[c].size());
+  }
+  std::vector<std::string> lines;
+  for (const std::vector<std::string>& row : table) {
+    std::string line = indent;
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      const std::string pad(widths[c] - row[c].size(), ' ');
+      line += (c > 0 ? "  " : "") + (align[c] == 'l' ? row[c] + pad : pad + row[c]);
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    lines.push_back(line);
+  }
+  return lines;
+}
+
 std::string TexEscape(const std::string& text) {
   std::string out;
   for (const char c : text) {
@@ -143,12 +198,15 @@ std::optional<double> Quantile(std::vector<double> values, double q) {
   return values[below] + fraction * (values[above] - values[below]);
 }
 
-std::vector<GroupSummary> SummarizeEpisodes(const std::vector<CsvRow>& rows) {
+std::vector<GroupSummary> SummarizeEpisodes(const std::vector<CsvRow>& rows,
+                                            const std::vector<CsvRow>& timings) {
   using Key = std::tuple<std::string, std::string, std::string>;
   std::map<Key, std::vector<const CsvRow*>> groups;
   for (const CsvRow& row : rows) {
     groups[{Cell(row, "family"), Cell(row, "avoider"), Cell(row, "variant")}].push_back(&row);
   }
+  std::map<std::string, const CsvRow*> timing_of_key;
+  for (const CsvRow& row : timings) timing_of_key.emplace(row[1], &row);  // `episode, key, ...`
   std::vector<GroupSummary> summaries;
   for (const std::string& family : Distinct(rows, "family")) {
     for (const std::string& avoider : Distinct(rows, "avoider")) {
@@ -184,8 +242,13 @@ std::vector<GroupSummary> SummarizeEpisodes(const std::vector<CsvRow>& rows) {
           add(oscillation, "oscillation");
           add(deviation, "goal_deviation_max_deg");
           add(toward, "toward_obstacle_fraction");
-          add(step_mean, "step_time_us_mean");
-          add(step_p99, "step_time_us_p99");
+          const auto timing = timing_of_key.find(Cell(*row, "key"));
+          if (timing != timing_of_key.end()) {
+            ++g.timed;
+            if (auto v = TimingNumber(*timing->second, "step_time_us_mean"))
+              step_mean.push_back(*v);
+            if (auto v = TimingNumber(*timing->second, "step_time_us_p99")) step_p99.push_back(*v);
+          }
         }
         g.success_interval = WilsonInterval(g.successes, g.solvable);
         g.ratio_median = Quantile(ratios, 0.5);
@@ -222,15 +285,14 @@ void WriteSummaryMarkdown(const SummaryInputs& inputs, std::ostream& out) {
          "failures included: oscillation, heading reversals per metre (median, mean; a robot "
          "that stalls has many per metre), max goal deviation (median over episodes of the "
          "largest angle between the chosen and the goal direction), toward obstacle (mean over "
-         "episodes of the share of steps that head into an obstacle) and step, the avoider's "
-         "compute time per step (median over episodes of the "
-         "mean and of the p99; wall clock, varies between runs).\n\n";
+         "episodes of the share of steps that head into an obstacle). The avoider's compute "
+         "time per step, a wall-clock measurement, is in timings/summary.csv.\n\n";
   const bool variant = groups.empty() ? false : ShowVariant(groups);
   out << "| family | avoider |" << (variant ? " sensor |" : "")
       << " episodes | success [95% CI] | collision | timeout | error | path ratio [IQR] | "
          "time to goal s | speed m/s | oscillation /m (median, mean) | max goal dev deg | "
-         "toward obstacle | step us (mean, p99) |\n|---|---|"
-      << (variant ? "---|" : "") << "---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "toward obstacle |\n|---|---|"
+      << (variant ? "---|" : "") << "---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const GroupSummary& g : groups) {
     out << "| " << g.family << " | " << g.avoider << " |" << (variant ? " " + g.variant + " |" : "")
         << " " << g.solvable
@@ -240,29 +302,17 @@ void WriteSummaryMarkdown(const SummaryInputs& inputs, std::ostream& out) {
         << " | " << Fixed(g.time_to_goal_median_s, 1) << " | " << Fixed(g.mean_speed_median_mps, 3)
         << " | " << Fixed(g.oscillation_median, 2) << ", " << Fixed(g.oscillation_mean, 2) << " | "
         << Fixed(g.goal_deviation_max_median_deg, 0) << " | "
-        << (g.toward_obstacle_mean ? Percent(*g.toward_obstacle_mean) : "-") << " | "
-        << Fixed(g.step_time_mean_median_us, 0) << ", " << Fixed(g.step_time_p99_median_us, 0)
-        << " |\n";
+        << (g.toward_obstacle_mean ? Percent(*g.toward_obstacle_mean) : "-") << " |\n";
   }
 
-  // Unsolvable scenes: no reference path, so neither success nor failure says much.
-  std::vector<std::string> unsolvable;
-  std::map<std::string, std::pair<int, int>> counts;  // episodes, successes
-  for (const CsvRow& row : rows) {
-    if (Cell(row, "reference_status") != "unsolvable") continue;
-    const std::string& scene = Cell(row, "scene");
-    if (counts.find(scene) == counts.end()) unsolvable.push_back(scene);
-    ++counts[scene].first;
-    counts[scene].second += Cell(row, "outcome") == "success";
-  }
+  const std::vector<UnsolvableScene> unsolvable = UnsolvableScenes(rows);
   out << "\n## Unsolvable scenes (no reference path; kept out of the rates)\n\n";
   if (unsolvable.empty()) {
     out << "None.\n";
   } else {
     out << "| scene | episodes | successes |\n|---|---|---|\n";
-    for (const std::string& scene : unsolvable) {
-      out << "| " << scene << " | " << counts[scene].first << " | " << counts[scene].second
-          << " |\n";
+    for (const UnsolvableScene& scene : unsolvable) {
+      out << "| " << scene.scene << " | " << scene.episodes << " | " << scene.successes << " |\n";
     }
   }
 
@@ -281,6 +331,77 @@ void WriteSummaryMarkdown(const SummaryInputs& inputs, std::ostream& out) {
           << Fixed(line.our_time_s, 1) << " | " << Fixed(line.speed_mps, 3) << " | "
           << Fixed(line.our_speed_mps, 3) << " | " << line.outcomes << " |\n";
     }
+  }
+}
+
+void WriteSummaryTerminal(const SummaryInputs& inputs, const std::string& full_table,
+                          std::ostream& out) {
+  constexpr std::size_t kName = 20;  // avoider ids and sensor variants are cut to this
+  const std::vector<CsvRow>& rows = *inputs.rows;
+  const std::vector<GroupSummary> groups = SummarizeEpisodes(rows);
+  const bool variant = groups.empty() ? false : ShowVariant(groups);
+  out << Fit("Suite " + inputs.suite_name + ": " + std::to_string(rows.size()) +
+                 " episodes; every column in " + full_table,
+             kTerminalWidth)
+      << "\n";
+  if (inputs.expected_episodes > 0 && inputs.expected_episodes != rows.size()) {
+    out << "Incomplete: " << rows.size() << " of " << inputs.expected_episodes
+        << " episodes (`oabench merge` every shard, or finish a run with `oabench run --resume`)\n";
+  }
+  out << "n: solvable episodes. success: rate [95% Wilson interval]. Over the successes, medians:"
+         " time to goal s,\npath ratio [IQR]. oscillation: heading reversals per metre, "
+         "median.\n\n";
+  std::vector<std::vector<std::string>> table = {{"avoider", "sensor", "n", "success [95% CI]",
+                                                  "collision", "time s", "path ratio [IQR]",
+                                                  "oscillation /m"}};
+  for (const GroupSummary& g : groups) {
+    table.push_back({Fit(g.avoider, kName), Fit(g.variant, kName), std::to_string(g.solvable),
+                     Success(g), Rate(g.collisions, g.solvable), Fixed(g.time_to_goal_median_s, 1),
+                     Ratio(g), Fixed(g.oscillation_median, 2)});
+  }
+  if (!variant) {
+    for (std::vector<std::string>& row : table) row.erase(row.begin() + 1);
+  }
+  const std::vector<std::string> lines = Columns(table, variant ? "llrrrrrr" : "lrrrrrr", "  ");
+  out << lines[0] << "\n";
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    if (i == 0 || groups[i].family != groups[i - 1].family) {
+      out << Fit(groups[i].family, kTerminalWidth) << "\n";
+    }
+    out << lines[i + 1] << "\n";
+  }
+
+  const std::vector<UnsolvableScene> unsolvable = UnsolvableScenes(rows);
+  if (!unsolvable.empty()) {
+    out << "\nUnsolvable scenes (no reference path; kept out of the rates):\n";
+    std::vector<std::vector<std::string>> scenes = {{"scene", "episodes", "successes"}};
+    for (const UnsolvableScene& scene : unsolvable) {
+      scenes.push_back(
+          {Fit(scene.scene, 80), std::to_string(scene.episodes), std::to_string(scene.successes)});
+    }
+    for (const std::string& line : Columns(scenes, "lrr", "  ")) out << line << "\n";
+  }
+
+  const std::vector<PublishedLine> published = PublishedLines(inputs);
+  if (published.empty()) return;
+  out << "\nPublished figures beside ours (ours: the mean over repetitions):\n";
+  std::vector<std::vector<std::string>> ours;
+  for (const PublishedLine& line : published) {
+    ours.push_back({Fit(line.avoider, kName), Fit(line.variant, kName),
+                    Fixed(line.our_time_s, 1) + " s", Fixed(line.our_speed_mps, 3) + " m/s",
+                    Fit(line.outcomes, 40)});
+    if (!variant) ours.back().erase(ours.back().begin() + 1);
+  }
+  const std::vector<std::string> our_lines = Columns(ours, variant ? "llrrl" : "lrrl", "  ");
+  for (std::size_t i = 0; i < published.size(); ++i) {
+    const PublishedLine& line = published[i];
+    if (i == 0 || line.scene != published[i - 1].scene) {
+      out << Fit(line.scene + " (" + line.source + "): " + Fixed(line.time_s, 0) + " s, " +
+                     Fixed(line.speed_mps, 3) + " m/s",
+                 kTerminalWidth)
+          << "\n";
+    }
+    out << our_lines[i] << "\n";
   }
 }
 
@@ -306,17 +427,10 @@ void WriteSummaryCsv(const SummaryInputs& inputs, std::ostream& out) {
                         "oscillation_median",
                         "oscillation_mean",
                         "goal_deviation_max_deg_median",
-                        "toward_obstacle_fraction_mean",
-                        "step_time_us_mean_median",
-                        "step_time_us_p99_median"});
-  const auto number = [](const std::optional<double>& v) {
-    if (!v) return std::string();
-    char text[32];
-    std::snprintf(text, sizeof(text), "%.6g", *v);
-    return std::string(text);
-  };
+                        "toward_obstacle_fraction_mean"});
   const auto rate = [&](std::size_t count, std::size_t of) {
-    return of == 0 ? std::string() : number(static_cast<double>(count) / static_cast<double>(of));
+    return of == 0 ? std::string()
+                   : CsvNumber(static_cast<double>(count) / static_cast<double>(of));
   };
   for (const GroupSummary& g : SummarizeEpisodes(*inputs.rows)) {
     out << FormatCsvLine({g.family,
@@ -327,22 +441,31 @@ void WriteSummaryCsv(const SummaryInputs& inputs, std::ostream& out) {
                           std::to_string(g.solvable),
                           std::to_string(g.successes),
                           rate(g.successes, g.solvable),
-                          g.solvable ? number(g.success_interval.low) : "",
-                          g.solvable ? number(g.success_interval.high) : "",
+                          g.solvable ? CsvNumber(g.success_interval.low) : "",
+                          g.solvable ? CsvNumber(g.success_interval.high) : "",
                           rate(g.collisions, g.solvable),
                           rate(g.timeouts, g.solvable),
                           rate(g.errors, g.solvable),
-                          number(g.ratio_median),
-                          number(g.ratio_q1),
-                          number(g.ratio_q3),
-                          number(g.time_to_goal_median_s),
-                          number(g.mean_speed_median_mps),
-                          number(g.oscillation_median),
-                          number(g.oscillation_mean),
-                          number(g.goal_deviation_max_median_deg),
-                          number(g.toward_obstacle_mean),
-                          number(g.step_time_mean_median_us),
-                          number(g.step_time_p99_median_us)});
+                          CsvNumber(g.ratio_median),
+                          CsvNumber(g.ratio_q1),
+                          CsvNumber(g.ratio_q3),
+                          CsvNumber(g.time_to_goal_median_s),
+                          CsvNumber(g.mean_speed_median_mps),
+                          CsvNumber(g.oscillation_median),
+                          CsvNumber(g.oscillation_mean),
+                          CsvNumber(g.goal_deviation_max_median_deg),
+                          CsvNumber(g.toward_obstacle_mean)});
+  }
+}
+
+void WriteTimingSummaryCsv(const std::vector<CsvRow>& rows, const std::vector<CsvRow>& timings,
+                           std::ostream& out) {
+  out << FormatCsvLine({"family", "avoider", "variant", "timed_episodes",
+                        "step_time_us_mean_median", "step_time_us_p99_median"});
+  for (const GroupSummary& g : SummarizeEpisodes(rows, timings)) {
+    out << FormatCsvLine({g.family, g.avoider, g.variant, std::to_string(g.timed),
+                          CsvNumber(g.step_time_mean_median_us),
+                          CsvNumber(g.step_time_p99_median_us)});
   }
 }
 
@@ -352,9 +475,9 @@ void WriteSummaryTex(const SummaryInputs& inputs, std::ostream& out) {
       << "with its 95% Wilson interval; path ratio median [IQR] over successes; osc./m median "
          "over every solvable episode. n: solvable episodes (unsolvable scenes are listed in "
          "summary.md).\n"
-      << "\\begin{tabular}{lllrlrrlrr}\n\\hline\n"
+      << "\\begin{tabular}{lllrlrrlr}\n\\hline\n"
       << "family & avoider & sensor & $n$ & success [95\\% CI] & coll. & t/o & path ratio & "
-         "osc./m & step $\\mu$s \\\\\n\\hline\n";
+         "osc./m \\\\\n\\hline\n";
   const auto pct = [](const std::string& text) {
     std::string out;
     for (const char c : text) {
@@ -367,8 +490,7 @@ void WriteSummaryTex(const SummaryInputs& inputs, std::ostream& out) {
     out << TexEscape(g.family) << " & " << TexEscape(g.avoider) << " & " << TexEscape(g.variant)
         << " & " << g.solvable << " & " << pct(Success(g)) << " & "
         << pct(Rate(g.collisions, g.solvable)) << " & " << pct(Rate(g.timeouts, g.solvable))
-        << " & " << Ratio(g) << " & " << Fixed(g.oscillation_median, 2) << " & "
-        << Fixed(g.step_time_mean_median_us, 0) << " \\\\\n";
+        << " & " << Ratio(g) << " & " << Fixed(g.oscillation_median, 2) << " \\\\\n";
   }
   out << "\\hline\n\\end{tabular}\n";
 }

@@ -42,10 +42,13 @@ struct GroupSummary {
   std::optional<double> oscillation_median, oscillation_mean;  // reversals per metre
   std::optional<double> goal_deviation_max_median_deg;
   std::optional<double> toward_obstacle_mean;
+  // From the episodes' rows in timings/episodes.csv (experiments/suite_timings.h), when given.
+  std::size_t timed = 0;  // solvable episodes with a timings row
   std::optional<double> step_time_mean_median_us, step_time_p99_median_us;
 };
 
-std::vector<GroupSummary> SummarizeEpisodes(const std::vector<CsvRow>& rows);
+std::vector<GroupSummary> SummarizeEpisodes(const std::vector<CsvRow>& rows,
+                                            const std::vector<CsvRow>& timings = {});
 
 // The three outputs. `suite` (may be null) adds the published figures of its scenes beside
 // ours; `expected_episodes` (0: unknown) notes a result set that is not complete.
@@ -58,6 +61,19 @@ struct SummaryInputs {
 void WriteSummaryMarkdown(const SummaryInputs& inputs, std::ostream& out);
 void WriteSummaryCsv(const SummaryInputs& inputs, std::ostream& out);
 void WriteSummaryTex(const SummaryInputs& inputs, std::ostream& out);
+
+// What `oabench run` and `merge` print at the end: the headline columns (success with its
+// interval, collisions, time to goal, path ratio, oscillation) and the published figures, in
+// lines of at most kTerminalWidth characters (names are cut to fit); `full_table` names the
+// summary.md that has every column.
+inline constexpr std::size_t kTerminalWidth = 120;
+void WriteSummaryTerminal(const SummaryInputs& inputs, const std::string& full_table,
+                          std::ostream& out);
+
+// timings/summary.csv: per group, the medians over its solvable episodes of their step compute
+// time's mean and p99, from `timings` (rows of timings/episodes.csv).
+void WriteTimingSummaryCsv(const std::vector<CsvRow>& rows, const std::vector<CsvRow>& timings,
+                           std::ostream& out);
 
 // Writes DIR/summary.md, summary.csv and summary.tex (each whole or not at all).
 void WriteSummaryFiles(const std::string& dir, const SummaryInputs& inputs);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 namespace oabench {
 
@@ -19,10 +20,11 @@ void WriteNumber(std::ostream& out, double value) {
 
 }  // namespace
 
-void WriteTraceCsv(const EpisodeTrace& trace, std::ostream& out) {
+void WriteTraceCsv(const EpisodeTrace& trace, std::ostream& out, ComputeTimeColumn compute_time) {
+  const bool with_time = compute_time == ComputeTimeColumn::kKept;
   out << "time_s,x_m,y_m,z_m,heading_x,heading_y,heading_z,direction_x,direction_y,direction_z,"
-         "speed_mps,turn_rate_radps,clearance_m,sensed_clearance_m,compute_time_us,status,"
-         "sensed_points,toward_obstacle";
+         "speed_mps,turn_rate_radps,clearance_m,sensed_clearance_m,"
+      << (with_time ? "compute_time_us," : "") << "status,sensed_points,toward_obstacle";
   for (const std::string& name : trace.debug_names) out << "," << name;
   out << "\n";
   for (const TraceRow& row : trace.rows) {
@@ -31,17 +33,26 @@ void WriteTraceCsv(const EpisodeTrace& trace, std::ostream& out) {
                              row.heading_W.z(),   row.direction_W.x(),    row.direction_W.y(),
                              row.direction_W.z(), row.speed_mps,          row.turn_rate_radps,
                              row.clearance_m,     row.sensed_clearance_m, row.compute_time_us};
-    bool first = true;
-    for (const double value : values) {
-      if (!first) out << ",";
-      first = false;
-      WriteNumber(out, value);
+    const std::size_t count = std::size(values) - (with_time ? 0 : 1);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (i > 0) out << ",";
+      WriteNumber(out, values[i]);
     }
     out << "," << row.status << "," << row.sensed_points << "," << (row.toward_obstacle ? 1 : 0);
     for (const double value : row.debug) {
       out << ",";
       WriteNumber(out, value);
     }
+    out << "\n";
+  }
+}
+
+void WriteStepTimesCsv(const EpisodeTrace& trace, std::ostream& out) {
+  out << "time_s,compute_time_us\n";
+  for (const TraceRow& row : trace.rows) {
+    WriteNumber(out, row.time_s);
+    out << ",";
+    WriteNumber(out, row.compute_time_us);
     out << "\n";
   }
 }

@@ -3,13 +3,9 @@
 // be there twice, no file may be left half written, and the final results must equal an
 // uninterrupted run's.
 //
-// What is compared: episodes.csv without its '#' lines and with the timing columns blanked
-// (IsTimingColumn: step_time_us_mean, step_time_us_p50, step_time_us_p99, step_time_us_max,
-// wall_time_s — wall-clock measurements that differ between any two runs); summary.csv with
-// step_time_us_mean_median and step_time_us_p99_median blanked (medians of those timing
-// columns); summary.md with the cells of its "step us (mean, p99)" column blanked (the same two
-// numbers). Every other cell must be equal. summary.tex is checked to be complete, not compared
-// (its last column is the step time too).
+// What is compared: episodes.csv, summary.csv and summary.md, byte for byte (the wall-clock
+// times, which differ between any two runs, are in timings/, not there). summary.tex is checked
+// to be complete. timings/episodes.csv must hold a row for every episode of episodes.csv.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -37,11 +33,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-using testing::DeterministicPart;
 using testing::ReadText;
 using testing::SpawnOabench;
 using testing::SpawnOptions;
 using testing::SuiteTempDir;
+using testing::TimingRows;
 using testing::WaitForChild;
 using testing::WriteSmallScenes;
 using testing::WriteText;
@@ -96,55 +92,6 @@ Child RunAndKill(const std::vector<std::string>& arguments, const SpawnOptions& 
   return child;
 }
 
-std::vector<std::string> Lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-// summary.csv with the timing medians blanked.
-std::string SummaryCsvWithoutTiming(const std::string& text) {
-  std::string out;
-  std::vector<std::size_t> timing;
-  bool header = true;
-  for (const std::string& line : Lines(text)) {
-    std::optional<CsvRow> cells = ParseCsvLine(line);
-    if (!cells) return "unparsable line: " + line;
-    if (header) {
-      for (std::size_t i = 0; i < cells->size(); ++i) {
-        const std::string& c = (*cells)[i];
-        if (c == "step_time_us_mean_median" || c == "step_time_us_p99_median") timing.push_back(i);
-      }
-      header = false;
-    } else {
-      for (const std::size_t i : timing) {
-        if (i < cells->size()) (*cells)[i] = "";
-      }
-    }
-    out += FormatCsvLine(*cells);
-  }
-  EXPECT_EQ(timing.size(), 2u) << "summary.csv lost its timing columns: update this test";
-  return out;
-}
-
-// summary.md with the last cell ("step us (mean, p99)") of its main table's rows blanked.
-std::string SummaryMdWithoutTiming(const std::string& text) {
-  std::string out;
-  bool in_table = false;
-  for (const std::string& line : Lines(text)) {
-    if (line.find("| step us (mean, p99) |") != std::string::npos) in_table = true;
-    if (line.empty()) in_table = false;
-    std::string kept = line;
-    if (in_table && line.rfind("|---", 0) != 0 && line.find("step us") == std::string::npos) {
-      const std::size_t last = line.rfind(" |", line.size() - 3);
-      kept = line.substr(0, last) + " | - |";
-    }
-    out += kept + "\n";
-  }
-  return out;
-}
-
 // A trace file is whole: its header and one row per step.
 bool TraceIsWhole(const fs::path& path, const std::string& steps) {
   const std::string text = ReadText(path);
@@ -193,10 +140,17 @@ State CheckKilledState(const fs::path& dir, const std::set<std::string>& expecte
   for (const std::string& key : before.keys) {
     EXPECT_TRUE(state.keys.count(key) == 1) << "lost after a kill: " << key;
   }
+  // A row's timings are written before it: whatever the kill, each row has them (a timings row
+  // whose episode row was not written yet is dropped by the next resume).
+  std::set<std::string> timed;
+  for (const CsvRow& row : TimingRows(dir)) timed.insert(row[1]);
+  for (const std::string& key : state.keys) {
+    EXPECT_EQ(timed.count(key), 1u) << "no timings for " << key;
+  }
   if (fs::exists(dir / "summary.md") || fs::exists(dir / "summary.csv")) {
     state.summary_present = true;
-    EXPECT_EQ(SummaryMdWithoutTiming(ReadText(dir / "summary.md")), reference_md);
-    EXPECT_EQ(SummaryCsvWithoutTiming(ReadText(dir / "summary.csv")), reference_csv);
+    EXPECT_EQ(ReadText(dir / "summary.md"), reference_md);
+    EXPECT_EQ(ReadText(dir / "summary.csv"), reference_csv);
   }
   return state;
 }
@@ -240,23 +194,21 @@ TEST(KillResume, TwentySigkillsLoseAndDuplicateNothingAndTheSummaryIsTheUninterr
       << ReadText(dir / "last.stderr");
   const Child reference = RunAndKill(RunArguments("reference", false), options, -1);
   ASSERT_EQ(reference.exit_code, 0) << ReadText(dir / "last.stderr");
-  const std::string reference_csv = DeterministicPart(dir / "reference" / "episodes.csv");
-  const std::string reference_summary_csv =
-      SummaryCsvWithoutTiming(ReadText(dir / "reference" / "summary.csv"));
-  const std::string reference_summary_md =
-      SummaryMdWithoutTiming(ReadText(dir / "reference" / "summary.md"));
+  const std::string reference_csv = ReadText(dir / "reference" / "episodes.csv");
+  const std::string reference_summary_csv = ReadText(dir / "reference" / "summary.csv");
+  const std::string reference_summary_md = ReadText(dir / "reference" / "summary.md");
   std::set<std::string> expected;
   for (const CsvRow& row : ReadEpisodesFile((dir / "reference/episodes.csv").string()).rows) {
     expected.insert(Cell(row, "key"));
   }
   ASSERT_EQ(expected.size(), kEpisodes);
   // The two uninterrupted runs agree: what the killed one is held to is a fixed target.
-  ASSERT_EQ(DeterministicPart(dir / "planning" / "episodes.csv"), reference_csv);
+  ASSERT_EQ(ReadText(dir / "planning" / "episodes.csv"), reference_csv);
 
   // A resume with nothing left to run: start-up, the rewrite of episodes.csv, the summary.
   const Child noop = RunAndKill(RunArguments("reference", true), options, -1);
   ASSERT_EQ(noop.exit_code, 0) << ReadText(dir / "last.stderr");
-  ASSERT_EQ(DeterministicPart(dir / "reference" / "episodes.csv"), reference_csv);
+  ASSERT_EQ(ReadText(dir / "reference" / "episodes.csv"), reference_csv);
   const double work_s = std::max(0.05, reference.alive_s - noop.alive_s);
 
   // Kill k of the 20 comes at a uniform moment in [0, start-up + 2 x the episodes' share of
@@ -301,7 +253,8 @@ TEST(KillResume, TwentySigkillsLoseAndDuplicateNothingAndTheSummaryIsTheUninterr
   state = CheckKilledState(dir / "killed", expected, state, reference_summary_csv,
                            reference_summary_md);
   EXPECT_EQ(state.keys, expected) << "lost episodes";
-  EXPECT_EQ(DeterministicPart(dir / "killed" / "episodes.csv"), reference_csv);
+  EXPECT_EQ(TimingRows(dir / "killed").size(), kEpisodes) << "a timings row lost or twice";
+  EXPECT_EQ(ReadText(dir / "killed" / "episodes.csv"), reference_csv);
   EXPECT_TRUE(state.summary_present);
   const std::string tex = ReadText(dir / "killed" / "summary.tex");
   EXPECT_NE(tex.find("\\end{tabular}"), std::string::npos) << "summary.tex incomplete";
@@ -315,7 +268,7 @@ TEST(KillResume, TwentySigkillsLoseAndDuplicateNothingAndTheSummaryIsTheUninterr
     late_kills += child.killed;
     state = CheckKilledState(dir / "killed", expected, state, reference_summary_csv,
                              reference_summary_md);
-    EXPECT_EQ(DeterministicPart(dir / "killed" / "episodes.csv"), reference_csv);
+    EXPECT_EQ(ReadText(dir / "killed" / "episodes.csv"), reference_csv);
   }
   std::cout << "kill test: " << kills << " kills in " << attempts << " runs (" << before_any_row
             << " before a new row, " << between_rows << " between rows, " << after_all_rows
@@ -368,8 +321,8 @@ TEST(KillResume, AKilledMergeLosesNothingAndLeavesEveryFileWhole) {
   std::map<std::string, std::string> new_files = Files(dir / "new");
   ASSERT_NE(old_files["episodes.csv"], new_files["episodes.csv"]);
   ASSERT_NE(old_files["summary.md"], new_files["summary.md"]);
-  const std::string old_csv = DeterministicPart(dir / "old" / "episodes.csv");
-  const std::string new_csv = DeterministicPart(dir / "new" / "episodes.csv");
+  const std::string old_csv = ReadText(dir / "old" / "episodes.csv");
+  const std::string new_csv = ReadText(dir / "new" / "episodes.csv");
 
   std::mt19937_64 random(7);
   std::uniform_real_distribution<double> moment(0.0, 1.1 * unkilled.alive_s);
@@ -391,13 +344,13 @@ TEST(KillResume, AKilledMergeLosesNothingAndLeavesEveryFileWhole) {
     }
     // Nothing is written before the move; after it episodes.csv is the new one or not there yet.
     if (!moved || fs::exists(dir / "target" / "episodes.csv")) {
-      EXPECT_EQ(DeterministicPart(dir / "target" / "episodes.csv"), moved ? new_csv : old_csv)
+      EXPECT_EQ(ReadText(dir / "target" / "episodes.csv"), moved ? new_csv : old_csv)
           << "episodes.csv neither old nor new";
     }
     if (!fs::exists(dir / "target")) continue;
     for (const auto& [name, text] : Files(dir / "target")) {
       if (name.find(".tmp.") != std::string::npos) continue;  // a killed atomic write's temporary
-      if (name == "episodes.csv") continue;                   // compared above ('#' date aside)
+      if (name == "episodes.csv") continue;                   // compared above
       // Before the move every file is the old one; after it each is the new one, copied whole.
       const bool whole =
           moved ? text == new_files[name] : old_files.count(name) == 1 && text == old_files[name];

@@ -7,23 +7,27 @@
 
 #include <cstdio>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "algorithms/input_error.h"
 #include "algorithms/registry.h"
 #include "experiments/suite.h"
 #include "experiments/suite_results.h"
+#include "experiments/suite_timings.h"
+#include "experiments/summary.h"
 #include "tests/experiments/png_size.h"
 #include "tests/experiments/run_oabench.h"
+#include "tests/experiments/spawned_process.h"
 #include "tests/experiments/suite_test_support.h"
 
 namespace oabench {
 namespace {
 
-using testing::DeterministicPart;
 using testing::ReadText;
 using testing::SmallSuiteText;
 using testing::SuiteTempDir;
+using testing::TimingRows;
 using testing::WriteSmallScenes;
 using testing::WriteText;
 
@@ -79,8 +83,8 @@ TEST(SuiteRunner, SameEpisodesCsvForOneAndTwoJobs) {
   EXPECT_EQ(one.ran, 16u);
   EXPECT_EQ(two.ran, 16u);
   EXPECT_EQ(one.errors, 0u);
-  const std::string a = DeterministicPart(dir / "jobs1" / "episodes.csv");
-  EXPECT_EQ(a, DeterministicPart(dir / "jobs2" / "episodes.csv"));
+  // Byte for byte: the file holds no wall-clock value (those are in timings/).
+  EXPECT_EQ(ReadText(dir / "jobs1" / "episodes.csv"), ReadText(dir / "jobs2" / "episodes.csv"));
   // The rows hold real, varied results: the noisy variant changes the episodes.
   const EpisodesFile file = ReadEpisodesFile((dir / "jobs1" / "episodes.csv").string());
   ASSERT_EQ(file.rows.size(), 16u);
@@ -93,8 +97,15 @@ TEST(SuiteRunner, SameEpisodesCsvForOneAndTwoJobs) {
   }
   EXPECT_NE(Cell(file.rows[0], "path_length_m"), Cell(file.rows[4], "path_length_m"))
       << "clean and noisy runs of one scene and avoider should differ";
-  EXPECT_NE(ReadText(dir / "jobs1" / "episodes.csv").find("# timing_columns: step_time_us_mean"),
-            std::string::npos);
+  // The wall-clock times: a row per episode, in the same order, with real measurements.
+  const std::vector<CsvRow> timings = TimingRows(dir / "jobs1");
+  ASSERT_EQ(timings.size(), file.rows.size());
+  for (std::size_t i = 0; i < timings.size(); ++i) {
+    EXPECT_EQ(timings[i][0], Cell(file.rows[i], "episode"));
+    EXPECT_EQ(timings[i][1], Cell(file.rows[i], "key"));
+    EXPECT_GT(TimingNumber(timings[i], "step_time_us_mean").value_or(0), 0.0);
+    EXPECT_GT(TimingNumber(timings[i], "wall_time_s").value_or(0), 0.0);
+  }
 }
 
 TEST(SuiteRunner, ResumeRunsOnlyTheMissingRows) {
@@ -114,8 +125,12 @@ TEST(SuiteRunner, ResumeRunsOnlyTheMissingRows) {
   const SuiteRunResult resumed = RunSmall(suite, dir / "partial", 2, /*resume=*/true);
   EXPECT_EQ(resumed.already_done, 14u);
   EXPECT_EQ(resumed.ran, 2u);
-  EXPECT_EQ(DeterministicPart(dir / "partial" / "episodes.csv"),
-            DeterministicPart(dir / "full" / "episodes.csv"));
+  EXPECT_EQ(ReadText(dir / "partial" / "episodes.csv"), ReadText(dir / "full" / "episodes.csv"));
+  // The folder had no timings (timings/ is not committed): the two episodes run have theirs.
+  const std::vector<CsvRow> timings = TimingRows(dir / "partial");
+  ASSERT_EQ(timings.size(), 2u);
+  EXPECT_EQ(timings[0][0], "3");
+  EXPECT_EQ(timings[1][0], "10");
   // Resuming a complete set runs nothing and duplicates nothing.
   const SuiteRunResult again = RunSmall(suite, dir / "partial", 2, /*resume=*/true);
   EXPECT_EQ(again.ran, 0u);
@@ -198,8 +213,7 @@ TEST(SuiteRunner, TruncatedLastLineIsDroppedAndRunAgain) {
   EXPECT_EQ(read.rows.size(), 15u);
   const SuiteRunResult resumed = RunSmall(suite, dir / "killed", 1, /*resume=*/true);
   EXPECT_EQ(resumed.ran, 1u);
-  EXPECT_EQ(DeterministicPart(dir / "killed" / "episodes.csv"),
-            DeterministicPart(dir / "full" / "episodes.csv"));
+  EXPECT_EQ(ReadText(dir / "killed" / "episodes.csv"), ReadText(dir / "full" / "episodes.csv"));
 }
 
 // Nothing a user ran is lost: a second run without --resume moves the first result set aside
@@ -232,15 +246,15 @@ TEST(SuiteRunner, RepetitionsOfANoiselessVariantAreIdenticalAndTheRunWarns) {
             std::string::npos)
       << log.str();
   EXPECT_EQ(log.str().find("variant 'noisy'"), std::string::npos) << log.str();
-  // The premise: repetition 0 and 1 of a clean episode agree in every cell but seed, key and
-  // timing; the noisy ones do not all agree.
+  // The premise: repetition 0 and 1 of a clean episode agree in every cell but seed and key;
+  // the noisy ones do not all agree.
   const EpisodesFile file = ReadEpisodesFile((dir / "out" / "episodes.csv").string());
   const std::vector<std::string>& columns = EpisodeColumns();
   auto same_but_seed = [&](const CsvRow& a, const CsvRow& b) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
       const std::string& name = columns[c];
       if (name == "seed" || name == "key" || name == "repetition" || name == "episode" ||
-          name == "trace_file" || IsTimingColumn(name)) {
+          name == "trace_file") {
         continue;
       }
       if (a[c] != b[c]) return false;
@@ -276,9 +290,12 @@ TEST(SuiteRunner, ShardsMergeIntoTheUnshardedRun) {
       RunBinary("merge " + (dir / "shard1").string() + " " + (dir / "shard0").string() + " --out " +
                 (dir / "merged").string() + " --no-plots");
   ASSERT_EQ(merge.exit_code, 0) << merge.out;
-  EXPECT_NE(merge.out.find("# Suite small"), std::string::npos) << merge.out;
-  EXPECT_EQ(DeterministicPart(dir / "merged" / "episodes.csv"),
-            DeterministicPart(dir / "full" / "episodes.csv"));
+  EXPECT_NE(merge.out.find("Suite small: 16 episodes"), std::string::npos) << merge.out;
+  EXPECT_EQ(ReadText(dir / "merged" / "episodes.csv"), ReadText(dir / "full" / "episodes.csv"));
+  // The shards' wall-clock times are merged too, a row per episode in the canonical order.
+  const std::vector<CsvRow> timings = TimingRows(dir / "merged");
+  ASSERT_EQ(timings.size(), 16u);
+  for (std::size_t i = 0; i < timings.size(); ++i) EXPECT_EQ(timings[i][0], std::to_string(i));
   // Exactly one header.
   const std::string merged = ReadText(dir / "merged" / "episodes.csv");
   EXPECT_EQ(merged.find("\nepisode,"), merged.rfind("\nepisode,"));
@@ -307,8 +324,9 @@ TEST(SuiteRunner, MergeMovesOtherResultsAsideAndMergesIntoAnInputInPlace) {
                 (dir / "shard0").string() + " --no-plots");
   ASSERT_EQ(in_place.exit_code, 0) << in_place.out;
   EXPECT_FALSE(std::filesystem::exists(dir / "shard0.previous-1"));
-  EXPECT_EQ(DeterministicPart(dir / "shard0" / "episodes.csv"),
-            DeterministicPart(dir / "full.previous-1" / "episodes.csv"));
+  EXPECT_EQ(ReadText(dir / "shard0" / "episodes.csv"),
+            ReadText(dir / "full.previous-1" / "episodes.csv"));
+  EXPECT_EQ(TimingRows(dir / "shard0").size(), 16u);
 }
 
 // The plots of a run: success rates get one 4-inch panel per sensor variant (here clean and
@@ -444,22 +462,36 @@ TEST(SuiteCli, RunWritesEveryOutputAndRejectsBadInput) {
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("usage: oabench run SUITE"), std::string::npos);
   EXPECT_EQ(RunBinary("merge --help").exit_code, 0);
-  const BinaryRun run = RunBinary("run " + (dir / "suite.yaml").string() + " --out " +
-                                  (dir / "out").string() + " --jobs 2 --no-plots");
-  ASSERT_EQ(run.exit_code, 0) << run.out;
-  EXPECT_NE(run.out.find("| file:open | pf |"), std::string::npos) << run.out;
-  for (const char* file : {"episodes.csv", "summary.md", "summary.csv", "summary.tex"}) {
+  testing::SpawnOptions streams;
+  streams.stdout_path = (dir / "stdout.txt").string();
+  streams.stderr_path = (dir / "stderr.txt").string();
+  const pid_t pid = testing::SpawnOabench(
+      {"run", (dir / "suite.yaml").string(), "--out", (dir / "out").string(), "--jobs", "2",
+       "--no-plots"},
+      streams);
+  ASSERT_EQ(testing::ExitCode(testing::WaitForChild(pid)), 0) << ReadText(dir / "stderr.txt");
+  // On stdout, the headline columns: a line per avoider and sensor under each family's name,
+  // every line within 120 columns.
+  const std::string printed = ReadText(dir / "stdout.txt");
+  EXPECT_NE(printed.find("\nfile:open\n  pf "), std::string::npos) << printed;
+  EXPECT_NE(printed.find("success [95% CI]"), std::string::npos) << printed;
+  std::istringstream lines(printed);
+  for (std::string line; std::getline(lines, line);) {
+    EXPECT_LE(line.size(), kTerminalWidth) << line;
+  }
+  for (const char* file : {"episodes.csv", "summary.md", "summary.csv", "summary.tex",
+                           "timings/episodes.csv", "timings/summary.csv"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / file)) << file;
   }
   // Again without --resume: the earlier results are moved aside whole, untouched, and a fresh
-  // run writes the same rows (timing columns aside, which this check does not compare).
+  // run writes the same episodes.csv, byte for byte.
   const std::string before = ReadText(dir / "out" / "episodes.csv");
   const BinaryRun again = RunBinary("run " + (dir / "suite.yaml").string() + " --out " +
                                     (dir / "out").string() + " --no-plots");
   EXPECT_EQ(again.exit_code, 0) << again.out;
   EXPECT_NE(again.out.find("moved to"), std::string::npos) << again.out;
   EXPECT_EQ(ReadText(dir / "out.previous-1" / "episodes.csv"), before);
-  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "episodes.csv"));
+  EXPECT_EQ(ReadText(dir / "out" / "episodes.csv"), before);
   EXPECT_EQ(RunBinary("run " + (dir / "suite.yaml").string() + " --shard 2/2").exit_code, 2);
   WriteText(dir / "bad.yaml", "name: bad\nscenes: [open.yaml]\navoiders: [nobody]\n");
   const BinaryRun bad = RunBinary("run " + (dir / "bad.yaml").string());

@@ -1,7 +1,10 @@
 // Summaries: the statistics against known values, and unsolvable scenes kept apart.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "experiments/suite_runner.h"
 #include "experiments/summary.h"
@@ -110,6 +113,84 @@ TEST(Summary, PublishedFiguresAreShownBesideOurs) {
       md.str().find("| forest/1 | thesis fig. 4.1 | orm | 20 | 21.5 | 0.159 | 0.150 | success |"),
       std::string::npos)
       << md.str();
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// What `oabench run` prints at the end: the headline columns, a line per avoider and sensor under
+// its family's name, the published figures beside ours, every line within kTerminalWidth.
+TEST(Summary, TerminalSummaryHasTheHeadlineColumnsWithinTheWidth) {
+  const std::string long_id = "orm_with_a_very_long_parameter_set_name";
+  std::vector<CsvRow> rows = {
+      Row("file:sim4_cluttered_floor_ceiling_with_an_even_longer_name", long_id, "success",
+          "solved", "1.1"),
+      Row("file:sim4_cluttered_floor_ceiling_with_an_even_longer_name", long_id, "success",
+          "solved", "1.3"),
+      Row("file:sim4_cluttered_floor_ceiling_with_an_even_longer_name", long_id, "collision",
+          "solved", ""),
+      Row("forest", "straight", "collision", "solved", ""),
+      Row("forest", "straight", "timeout", "unsolvable", ""),
+  };
+  rows[0][ColumnIndex("time_to_goal_s")] = "20";
+  rows[1][ColumnIndex("time_to_goal_s")] = "30";
+  rows[3][ColumnIndex("variant")] = "noisy_and_sparse_sensor";
+  Suite suite;
+  SuiteScene scene;
+  scene.id = "file:sim4_cluttered_floor_ceiling_with_an_even_longer_name/1";
+  scene.published_time_s = 33.0;
+  scene.published_mean_speed_mps = 0.162;
+  scene.published_source = "thesis sim. 4, fig. 4.4";
+  suite.scenes.push_back(scene);
+  SummaryInputs inputs;
+  inputs.rows = &rows;
+  inputs.suite = &suite;
+  inputs.suite_name = "wide";
+  inputs.expected_episodes = 10;
+  std::ostringstream out;
+  WriteSummaryTerminal(inputs, "results/wide/summary.md", out);
+  const std::string text = out.str();
+  for (const std::string& line : Lines(text)) EXPECT_LE(line.size(), kTerminalWidth) << line;
+  EXPECT_NE(text.find("every column in results/wide/summary.md"), std::string::npos) << text;
+  EXPECT_NE(text.find("Incomplete: 5 of 10 episodes"), std::string::npos) << text;
+  // Success 2 of 3 with its interval, a collision in 3, median time 25 s, ratio 1.2 [IQR].
+  const Interval interval = WilsonInterval(2, 3);
+  char success[64];
+  std::snprintf(success, sizeof(success), "67%% [%.0f%%, %.0f%%]", 100 * interval.low,
+                100 * interval.high);
+  EXPECT_NE(text.find("orm_with_a_very_lon~  default"), std::string::npos) << text;
+  EXPECT_NE(text.find(success), std::string::npos) << text;
+  EXPECT_NE(text.find("33%"), std::string::npos) << text;
+  EXPECT_NE(text.find("25.0  1.20 [1.15, 1.25]"), std::string::npos) << text;
+  EXPECT_NE(text.find("\nforest\n  straight"), std::string::npos) << text;
+  EXPECT_NE(text.find("noisy_and_sparse_se~"), std::string::npos) << text;
+  EXPECT_NE(text.find("Unsolvable scenes"), std::string::npos) << text;
+  EXPECT_NE(text.find("(thesis sim. 4, fig. 4.4): 33 s, 0.162 m/s"), std::string::npos) << text;
+}
+
+// The committed result sets print within the width too.
+TEST(Summary, CommittedResultSetsPrintWithinTheWidth) {
+  for (const char* name : {"thesis", "compare"}) {
+    const std::string dir = std::string(OABENCH_SOURCE_DIR) + "/results/" + name;
+    const EpisodesFile file = ReadEpisodesFile(dir + "/episodes.csv");
+    ASSERT_FALSE(file.rows.empty()) << dir;
+    const Suite suite = LoadSuite(std::string(OABENCH_SOURCE_DIR) + "/" + file.header.suite_file);
+    SummaryInputs inputs;
+    inputs.rows = &file.rows;
+    inputs.suite = &suite;
+    inputs.suite_name = file.header.suite;
+    inputs.expected_episodes = file.header.episodes;
+    std::ostringstream out;
+    WriteSummaryTerminal(inputs, dir + "/summary.md", out);
+    const std::vector<std::string> lines = Lines(out.str());
+    // A line per group at least, each within the width.
+    EXPECT_GT(lines.size(), SummarizeEpisodes(file.rows).size()) << name;
+    for (const std::string& line : lines) EXPECT_LE(line.size(), kTerminalWidth) << line;
+  }
 }
 
 // A real unsolvable scene (the goal sealed in a box) in a real run.

@@ -1,7 +1,7 @@
 #pragma once
 
 // Small, fast suites for the runner's tests: a short corridor scene with a coarse sensor, and
-// helpers to read episodes.csv without its comment lines and timing columns.
+// helpers to read what a run writes.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,8 +9,10 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "experiments/suite_results.h"
+#include "experiments/suite_timings.h"
 
 namespace oabench::testing {
 
@@ -63,25 +65,9 @@ inline std::string SmallSuiteText(const std::string& extra_avoider = "") {
          "0.1}\n";
 }
 
-// episodes.csv without its '#' lines and with the timing cells blanked: what must repeat.
-inline std::string DeterministicPart(const std::filesystem::path& csv) {
-  std::istringstream in(ReadText(csv));
-  std::string line, out;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::optional<CsvRow> cells = ParseCsvLine(line);
-    EXPECT_TRUE(cells.has_value()) << line;
-    if (!cells) continue;
-    if (!header) {
-      for (std::size_t i = 0; i < cells->size() && i < EpisodeColumns().size(); ++i) {
-        if (IsTimingColumn(EpisodeColumns()[i])) (*cells)[i] = "";
-      }
-    }
-    header = false;
-    out += FormatCsvLine(*cells);
-  }
-  return out;
+// The rows of DIR/timings/episodes.csv, the wall-clock times kept apart from the results.
+inline std::vector<CsvRow> TimingRows(const std::filesystem::path& dir) {
+  return ReadCsvTable((dir / "timings" / "episodes.csv").string(), TimingColumns()).rows;
 }
 
 }  // namespace oabench::testing
