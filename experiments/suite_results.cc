@@ -16,8 +16,6 @@
 
 namespace oabench {
 
-namespace {}  // namespace
-
 const std::vector<std::string>& EpisodeColumns() {
   static const std::vector<std::string> columns = {"episode",
                                                    "key",
