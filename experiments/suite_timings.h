@@ -12,7 +12,7 @@ namespace oabench {
 
 // A result set's wall-clock measurements, kept apart from its results in DIR/timings/: they
 // differ between runs and machines, so a re-run that changes no result writes every other file
-// again byte for byte, and results/.gitignore keeps the folder out of the repository.
+// again byte for byte, and .gitignore keeps the folder out of the repository.
 //   timings/episodes.csv     a row per episode: the host and UTC time it finished on, the
 //                            avoider's compute time per step (mean, p50, p99, max, us) and the
 //                            episode's wall time
