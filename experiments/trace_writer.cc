@@ -33,6 +33,7 @@ void WriteTraceCsv(const EpisodeTrace& trace, std::ostream& out, ComputeTimeColu
                              row.heading_W.z(),   row.direction_W.x(),    row.direction_W.y(),
                              row.direction_W.z(), row.speed_mps,          row.turn_rate_radps,
                              row.clearance_m,     row.sensed_clearance_m, row.compute_time_us};
+    // The compute time is the last value: leaving it out drops the last.
     const std::size_t count = std::size(values) - (with_time ? 0 : 1);
     for (std::size_t i = 0; i < count; ++i) {
       if (i > 0) out << ",";
