@@ -11,22 +11,48 @@
 namespace oabench {
 
 std::string_view ToString(MotionLawKind kind) {
-  return kind == MotionLawKind::kHeading ? "heading" : "holonomic";
+  switch (kind) {
+    case MotionLawKind::kThesis:
+      return "thesis";
+    case MotionLawKind::kHeading:
+      return "heading";
+    case MotionLawKind::kIdealHolonomic:
+      return "holonomic";
+  }
+  return "?";
 }
 
+std::string_view MotionLawNames() { return "'thesis', 'heading' or 'holonomic'"; }
+
 MotionLawKind ParseMotionLawKind(std::string_view name) {
-  if (name == "heading") return MotionLawKind::kHeading;
-  if (name == "holonomic") return MotionLawKind::kIdealHolonomic;
-  throw InputError("motion law '" + std::string(name) + "': expected 'heading' or 'holonomic'");
+  for (MotionLawKind kind :
+       {MotionLawKind::kThesis, MotionLawKind::kHeading, MotionLawKind::kIdealHolonomic}) {
+    if (name == ToString(kind)) return kind;
+  }
+  throw InputError("motion law '" + std::string(name) + "': expected " +
+                   std::string(MotionLawNames()));
+}
+
+std::string_view ToString(ObstacleDistanceFrom from) {
+  return from == ObstacleDistanceFrom::kSurface ? "surface" : "centre";
+}
+
+ObstacleDistanceFrom ParseObstacleDistanceFrom(std::string_view name) {
+  if (name == "surface") return ObstacleDistanceFrom::kSurface;
+  if (name == "centre") return ObstacleDistanceFrom::kCentre;
+  throw InputError("d_obs '" + std::string(name) + "': expected 'surface' or 'centre'");
 }
 
 MotionCommand ComputeMotionCommand(const Eigen::Vector3d& direction_R, double clearance_m,
-                                   const MotionLawParameters& law, double speed_cap_mps) {
+                                   double radius_m, const MotionLawParameters& law,
+                                   double speed_cap_mps) {
   constexpr double kHalfPi = std::numbers::pi / 2.0;
   MotionCommand command;
+  const double d_obs_m =
+      law.d_obs_from == ObstacleDistanceFrom::kCentre ? clearance_m + radius_m : clearance_m;
   const double clearance_factor =
       law.slow_down_inside_security_distance
-          ? std::clamp(std::max(clearance_m, 0.0) / law.security_distance_m, 0.0, 1.0)
+          ? std::clamp(std::max(d_obs_m, 0.0) / law.security_distance_m, 0.0, 1.0)
           : 1.0;
   const double cos_theta = std::clamp(direction_R.x(), -1.0, 1.0);
   // atan2 of the perpendicular part keeps precision near 0 and pi, where acos loses it.

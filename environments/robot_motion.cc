@@ -51,7 +51,10 @@ RobotPose AdvancePose(const RobotPose& pose, const MotionCommand& command,
   const Eigen::Vector3d mid_heading = TurnToward(heading, direction_W, turn_rad / 2.0, axis_W);
   const Eigen::Vector3d end_heading = TurnToward(heading, direction_W, turn_rad, axis_W);
   RobotPose next = MakeLevelPose(pose.position_W, end_heading, pose.R_WR.col(1));
-  next.position_W += command.speed_mps * dt_s * mid_heading;
+  // The thesis' holonomic robot translates along the chosen direction while its front turns;
+  // the non-holonomic one along its front (midpoint rule: the heading at the sub-step's middle).
+  const Eigen::Vector3d& travel_W = kind == MotionLawKind::kThesis ? direction_W : mid_heading;
+  next.position_W += command.speed_mps * dt_s * travel_W;
   return next;
 }
 

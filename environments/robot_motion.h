@@ -24,9 +24,10 @@ RobotPose MakeLevelPose(const Eigen::Vector3d& position_W, const Eigen::Vector3d
 
 // Advances the pose by dt_s under a command held constant: the heading turns toward
 // `direction_W` (the desired direction, world frame, unit) at command.turn_rate_radps without
-// overshooting it, and the robot translates along its heading at command.speed_mps. Under the
-// ideal holonomic law the heading snaps to the direction and the robot moves along it.
-// Translation uses the heading at the middle of the sub-step (midpoint rule).
+// overshooting it, and the robot translates at command.speed_mps: along `direction_W` under the
+// thesis' law (a straight chord), along its heading under the heading law (the heading at the
+// middle of the sub-step: midpoint rule). Under the ideal holonomic law the heading snaps to the
+// direction and the robot moves along it.
 RobotPose AdvancePose(const RobotPose& pose, const MotionCommand& command,
                       const Eigen::Vector3d& direction_W, MotionLawKind kind, double dt_s);
 

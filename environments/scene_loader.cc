@@ -100,7 +100,7 @@ void Parser::ParseRobot(const YAML::Node& node, Scene* scene) const {
 
 void Parser::ParseControl(const YAML::Node& node, Scene* scene) const {
   const Fields fields(*this, node, "control",
-                      {"period", "security_distance", "motion_law", "slow_down"});
+                      {"period", "security_distance", "motion_law", "d_obs", "slow_down"});
   if (const YAML::Node* n = fields.Find("period")) {
     scene->control_period_s = InRange(*n, "control.period", kControlPeriodRange_s);
   }
@@ -111,7 +111,15 @@ void Parser::ParseControl(const YAML::Node& node, Scene* scene) const {
     try {
       scene->motion.kind = ParseMotionLawKind(n->IsScalar() ? n->Scalar() : "");
     } catch (const InputError&) {
-      Fail(*n, "control.motion_law", "expected 'heading' or 'holonomic', got " + Describe(*n));
+      Fail(*n, "control.motion_law",
+           "expected " + std::string(MotionLawNames()) + ", got " + Describe(*n));
+    }
+  }
+  if (const YAML::Node* n = fields.Find("d_obs")) {
+    try {
+      scene->motion.d_obs_from = ParseObstacleDistanceFrom(n->IsScalar() ? n->Scalar() : "");
+    } catch (const InputError&) {
+      Fail(*n, "control.d_obs", "expected 'surface' or 'centre', got " + Describe(*n));
     }
   }
   if (const YAML::Node* n = fields.Find("slow_down")) {

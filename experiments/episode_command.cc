@@ -31,8 +31,12 @@ options:
   --avoider NAME          the avoider (required; `oabench list` shows them)
   --set KEY=VALUE         set an avoider parameter (repeatable; `oabench list --parameters`)
   --seed N                seed of the sensor's noise and dropout (default 0)
-  --motion-law LAW        heading (the thesis' law, default) or holonomic (ideal), overriding
-                          the scene's control.motion_law
+  --motion-law LAW        thesis (the thesis' holonomic robot: it translates along the chosen
+                          direction while its front turns toward it; the default), heading (a
+                          non-holonomic robot translating along its front) or holonomic (ideal:
+                          along the chosen direction at once), overriding control.motion_law
+  --d-obs FROM            surface (default) or centre: where the motion law's distance to the
+                          closest obstacle is measured from, overriding the scene's control.d_obs
   --time-limit S          simulated seconds before a timeout, overriding the scene's time_limit
   --no-slow-down          drop the motion law's speed reduction inside the security distance
                           (control.slow_down: false), e.g. to drive `straight` into a wall
@@ -87,7 +91,15 @@ int RunEpisodeCommand(std::vector<std::string> arguments) {
       try {
         options.motion_law = ParseMotionLawKind(law);
       } catch (const InputError&) {
-        reader.Fail("--motion-law: expected heading or holonomic, got '" + law + "'");
+        reader.Fail("--motion-law: expected " + std::string(MotionLawNames()) + ", got '" +
+                    law + "'");
+      }
+    } else if (flag == "--d-obs") {
+      const std::string from = reader.TakeValue(flag);
+      try {
+        options.d_obs_from = ParseObstacleDistanceFrom(from);
+      } catch (const InputError&) {
+        reader.Fail("--d-obs: expected surface or centre, got '" + from + "'");
       }
     } else if (flag == "--time-limit") {
       options.time_limit_s = reader.TakeDouble(flag);
@@ -118,7 +130,9 @@ int RunEpisodeCommand(std::vector<std::string> arguments) {
   if (trace_path) CheckWritableFilePath(*trace_path, "--trace");
   const SceneSource source = ParseSceneSource(*scene_path);
   SimulatedWorld world(BuildScene(source));
-  const MotionLawKind law = options.motion_law.value_or(world.scene().motion.kind);
+  MotionLawParameters law = world.scene().motion;
+  law.kind = options.motion_law.value_or(law.kind);
+  law.d_obs_from = options.d_obs_from.value_or(law.d_obs_from);
   std::unique_ptr<EpisodeRecorder> recorder;
   if (record_dir) {
     PrepareRecordFolder(*record_dir);

@@ -8,7 +8,8 @@
 namespace oabench {
 
 void WriteEpisodeJson(const Scene& scene, std::string_view avoider,
-                      const ParameterValues& parameters, std::uint64_t seed, MotionLawKind law,
+                      const ParameterValues& parameters, std::uint64_t seed,
+                      const MotionLawParameters& law,
                       const EpisodeTrace& trace, const EpisodeReference& reference,
                       std::ostream& out) {
   const EpisodeMetrics metrics = ComputeEpisodeMetrics(trace, reference.context);
@@ -18,7 +19,8 @@ void WriteEpisodeJson(const Scene& scene, std::string_view avoider,
       .String("scene", scene.name)
       .String("scene_file", scene.file)
       .Unsigned("seed", seed)
-      .String("motion_law", ToString(law))
+      .String("motion_law", ToString(law.kind))
+      .String("d_obs", ToString(law.d_obs_from))
       .Number("time_s", metrics.time_s)
       .Integer("steps", metrics.steps)
       .Number("path_length_m", metrics.path_length_m)

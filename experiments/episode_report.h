@@ -34,7 +34,8 @@ EpisodeReference PrepareEpisodeReference(const SimulatedWorld& world,
 // `oabench step --json` has them). reference_length_m and path_length_ratio are null for a
 // scene the planner found unsolvable.
 void WriteEpisodeJson(const Scene& scene, std::string_view avoider,
-                      const ParameterValues& parameters, std::uint64_t seed, MotionLawKind law,
+                      const ParameterValues& parameters, std::uint64_t seed,
+                      const MotionLawParameters& law,
                       const EpisodeTrace& trace, const EpisodeReference& reference,
                       std::ostream& out);
 

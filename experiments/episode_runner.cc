@@ -43,6 +43,7 @@ EpisodeSimulation::EpisodeSimulation(SimulatedWorld& world, Avoider& avoider,
       rng_(options.seed) {
   const Scene& scene = world_.scene();
   if (options_.motion_law) law_.kind = *options_.motion_law;
+  if (options_.d_obs_from) law_.d_obs_from = *options_.d_obs_from;
   if (options_.slow_down) law_.slow_down_inside_security_distance = *options_.slow_down;
   pose_ = MakeLevelPose(scene.start_position_W, scene.start_heading_W);
   clearance_m_ = world_.collision().Clearance(pose_.position_W, scene.robot_radius_m);
@@ -97,7 +98,7 @@ void EpisodeSimulation::Step() {
 
   const double sensed_clearance_m = SensedClearance(points_R_, radius_m);
   const MotionCommand command =
-      ComputeMotionCommand(output_.direction_R, sensed_clearance_m, law_,
+      ComputeMotionCommand(output_.direction_R, sensed_clearance_m, radius_m, law_,
                            output_.speed_mps.value_or(std::numeric_limits<double>::infinity()));
   const Eigen::Vector3d direction_W = pose_.R_WR * output_.direction_R;
 

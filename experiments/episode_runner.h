@@ -26,6 +26,7 @@ class StepObserver {
 struct EpisodeOptions {
   std::uint64_t seed = 0;                   // seeds the sensor's noise and dropout
   std::optional<MotionLawKind> motion_law;  // overrides the scene's `control.motion_law`
+  std::optional<ObstacleDistanceFrom> d_obs_from;  // overrides the scene's `control.d_obs`
   std::optional<double> time_limit_s;       // overrides the scene's `time_limit`
   std::optional<bool> slow_down;            // overrides the scene's `control.slow_down`
   // Integration sub-steps: each moves at most this share of the robot radius and turns at most

@@ -386,7 +386,7 @@ Suite Parse(const YamlReader& reader, const YAML::Node& root) {
   const Fields fields(
       reader, root, "",
       {"name", "seed", "scenes", "avoiders", "repetitions", "sensor_variants", "time_limit",
-       "time_limit_factor", "time_limit_min", "motion_law", "output", "traces"});
+       "time_limit_factor", "time_limit_min", "motion_law", "d_obs", "output", "traces"});
   Suite suite;
   suite.file = reader.file();
   const YAML::Node& name = fields.Required("name");
@@ -452,7 +452,15 @@ Suite Parse(const YamlReader& reader, const YAML::Node& root) {
       suite.motion_law = ParseMotionLawKind(n->IsScalar() ? n->Scalar() : "");
     } catch (const InputError&) {
       reader.Fail(*n, "motion_law",
-                  "expected 'heading' or 'holonomic', got " + YamlReader::Describe(*n));
+                  "expected " + std::string(MotionLawNames()) + ", got " +
+                      YamlReader::Describe(*n));
+    }
+  }
+  if (const YAML::Node* n = fields.Find("d_obs")) {
+    try {
+      suite.d_obs_from = ParseObstacleDistanceFrom(n->IsScalar() ? n->Scalar() : "");
+    } catch (const InputError&) {
+      reader.Fail(*n, "d_obs", "expected 'surface' or 'centre', got " + YamlReader::Describe(*n));
     }
   }
   if (const YAML::Node* n = fields.Find("output")) suite.output_dir = reader.Text(*n, "output");
@@ -540,7 +548,9 @@ std::string SuiteDigest(const Suite& suite) {
                      std::to_string(suite.repetitions) + "|time_limit " +
                      Exact(suite.time_limit_s) + "|factor " + Exact(suite.time_limit_factor) +
                      "|min " + Exact(suite.time_limit_min_s) + "|motion_law " +
-                     std::string(suite.motion_law ? ToString(*suite.motion_law) : "-") + "\n";
+                     std::string(suite.motion_law ? ToString(*suite.motion_law) : "-") +
+                     (suite.d_obs_from ? "|d_obs " + std::string(ToString(*suite.d_obs_from)) : "") +
+                     "\n";
   std::uint64_t file_bytes = kFnv1aOffsetBasis;
   for (const SuiteScene& scene : suite.scenes) {
     const SceneSource& source = scene.source;

@@ -61,7 +61,8 @@ struct Suite {
   // scene's reference path is solved (an entry's own time_limit or factor comes first).
   std::optional<double> time_limit_factor;
   double time_limit_min_s = 0.0;  // floor of a factor-based limit
-  std::optional<MotionLawKind> motion_law;
+  std::optional<MotionLawKind> motion_law;           // overrides every scene's control.motion_law
+  std::optional<ObstacleDistanceFrom> d_obs_from;   // overrides every scene's control.d_obs
   std::string output_dir;   // "" -> results/<name>
   bool keep_traces = true;  // write DIR/traces/<key>.csv per episode
 };

@@ -29,6 +29,7 @@ const std::vector<std::string>& EpisodeColumns() {
                                                    "repetition",
                                                    "seed",
                                                    "motion_law",
+                                                   "d_obs",
                                                    "outcome",
                                                    "time_limit_s",
                                                    "reference_status",

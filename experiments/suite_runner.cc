@@ -88,6 +88,7 @@ CsvRow IdentityRow(const Suite& suite, const SuiteEpisode& episode, const Scene*
   set("seed", std::to_string(episode.seed));
   if (scene != nullptr) {
     set("motion_law", std::string(ToString(suite.motion_law.value_or(scene->motion.kind))));
+    set("d_obs", std::string(ToString(suite.d_obs_from.value_or(scene->motion.d_obs_from))));
   }
   return row;
 }
@@ -227,6 +228,7 @@ class SharedRun {
         EpisodeOptions options;
         options.seed = episode.seed;
         options.motion_law = suite_.motion_law;
+        options.d_obs_from = suite_.d_obs_from;
         std::optional<double> reference_time_s;
         if (reference.path.solved && reference.context.reference_length_m &&
             scene.motion.max_speed_mps > 0.0) {

@@ -72,6 +72,23 @@ TEST(RobotMotion, ClimbsTowardADirectionAbove) {
   EXPECT_TRUE(IsRotation(pose.R_WR));
 }
 
+// Thesis 3.4 and 4.1: the robot is holonomic; it translates along u_sol while w turns its front
+// toward u_sol (docs/orm3d-method.md section 5).
+TEST(RobotMotion, Thesis_Section3_4_TranslatesAlongTheDirectionWhileTheFrontTurns) {
+  MotionCommand command;
+  command.speed_mps = 0.2;
+  command.turn_rate_radps = 0.35;
+  command.turn_axis_R = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d left_ahead = Eigen::Vector3d(1, 1, 0).normalized();
+  const RobotPose next = AdvancePose(MakeLevelPose({0, 0, 1}, {1, 0, 0}), command, left_ahead,
+                                     MotionLawKind::kThesis, 1.0);
+  EXPECT_TRUE(next.position_W.isApprox(Eigen::Vector3d(0, 0, 1) + 0.2 * left_ahead))
+      << "a straight chord along the chosen direction, not an arc along the heading";
+  EXPECT_NEAR(std::atan2(next.heading_W().y(), next.heading_W().x()), 0.35, 1e-9)
+      << "the front turns at w, without overshooting u_sol";
+  EXPECT_TRUE(IsRotation(next.R_WR));
+}
+
 TEST(RobotMotion, IdealHolonomicMovesAlongTheDirectionAtOnce) {
   MotionCommand command;
   command.speed_mps = 0.2;

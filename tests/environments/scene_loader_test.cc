@@ -169,7 +169,7 @@ TEST(SceneLoaderTest, DefaultsFillWhatIsLeftOut) {
   EXPECT_DOUBLE_EQ(scene.motion.max_speed_mps, 0.3);
   EXPECT_DOUBLE_EQ(scene.motion.max_turn_rate_radps, 0.7);
   EXPECT_DOUBLE_EQ(scene.motion.security_distance_m, 0.6);
-  EXPECT_EQ(scene.motion.kind, MotionLawKind::kHeading);
+  EXPECT_EQ(scene.motion.kind, MotionLawKind::kThesis);
   EXPECT_DOUBLE_EQ(scene.sensor.resolution_deg, 3);
   EXPECT_DOUBLE_EQ(scene.sensor.range_m, 10);
   EXPECT_DOUBLE_EQ(scene.sensor.azimuth_fov_deg, 360);
@@ -381,7 +381,7 @@ TEST(SceneLoaderErrorTest, WrongTypes) {
   EXPECT_EQ(ErrorOf(Base("obstacles:\n  - points: [[1, 1, x]]\n")),
             "t.yaml:6:21: obstacles[0].points[0][2]: expected a number, got 'x'");
   EXPECT_EQ(ErrorOf(Base("control: { motion_law: fast }\n")),
-            "t.yaml:5:24: control.motion_law: expected 'heading' or 'holonomic', got 'fast'");
+            "t.yaml:5:24: control.motion_law: expected 'thesis', 'heading' or 'holonomic', got 'fast'");
   EXPECT_EQ(ErrorOf(Base("control: { slow_down: maybe }\n")),
             "t.yaml:5:23: control.slow_down: expected true or false, got 'maybe'");
 }

@@ -148,7 +148,7 @@ TEST(BaselineBehaviour, PotentialFieldOscillatesInANarrowCorridor_KorenBorenstei
             << " x in [6, 9]: " << late_swing << "\n";
   EXPECT_EQ(field.outcome, EpisodeOutcome::kSuccess) << "it gets through, swinging";
   EXPECT_GE(field_reversals, 10);
-  EXPECT_GE(late_swing, 0.3) << "still swinging by +-17 deg near the corridor's end";
+  EXPECT_GE(late_swing, 0.2) << "still swinging by more than +-11 deg near the corridor's end";
   EXPECT_EQ(straight_reversals, 0);
 }
 

@@ -145,7 +145,7 @@ TEST(Cli, BadInputExitsTwoAndWritesNothing) {
       {"episode " + wall + " --avoider straight --set speed=2", "unknown parameter 'speed'"},
       {"episode " + wall + " --avoider straight --seed -1", "--seed"},
       {"episode " + wall + " --avoider straight --motion-law diff",
-       "--motion-law: expected heading or holonomic, got 'diff'"},
+       "--motion-law: expected 'thesis', 'heading' or 'holonomic', got 'diff'"},
       {"episode /nonexistent.yaml --avoider straight", "/nonexistent.yaml"},
       {"episode " + wall + " --avoider straight --bogus", "got '--bogus'"},
       {"episode " + wall + " --avoider straight --trace /nonexistent/dir/t.csv", "does not exist"},

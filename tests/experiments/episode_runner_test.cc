@@ -160,6 +160,27 @@ TEST(Episode, SameSeedGivesTheSameNoisyEpisode) {
   EXPECT_TRUE(any_different) << "another seed draws other noise";
 }
 
+// Thesis 3.4 and 4.1: the robot is holonomic; it translates along the chosen direction while its
+// front turns toward it. To a goal 90 deg to its left it therefore moves on the straight line,
+// where a robot that translates along its front swings out in an arc.
+TEST(Episode, Thesis_Section3_4_TheThesisRobotMovesOnTheStraightLineToAGoalBeside) {
+  Scene scene = OpenScene();
+  scene.goal_position_W = {0, 1.5, 1.5};  // straight to the left of the start heading
+  SimulatedWorld world(scene);
+  StraightAvoider straight({});
+  EpisodeOptions options;
+  options.motion_law = MotionLawKind::kThesis;
+  const EpisodeTrace thesis = RunEpisode(world, straight, options);
+  ASSERT_EQ(thesis.outcome, EpisodeOutcome::kSuccess);
+  // Within one integration sub-step (R / 4) of the distance to the goal ball.
+  EXPECT_NEAR(thesis.path_length_m, 1.5 - scene.goal_tolerance_m, 0.08) << "a straight chord";
+  for (const TraceRow& row : thesis.rows) EXPECT_NEAR(row.position_W.x(), 0.0, 1e-9);
+  options.motion_law = MotionLawKind::kHeading;
+  const EpisodeTrace heading = RunEpisode(world, straight, options);
+  ASSERT_EQ(heading.outcome, EpisodeOutcome::kSuccess);
+  EXPECT_GT(heading.path_length_m, thesis.path_length_m + 0.05) << "an arc along the front";
+}
+
 TEST(Episode, IdealHolonomicGoesStraightToAGoalBehind) {
   Scene scene = OpenScene();
   scene.goal_position_W = {-1.5, 0, 1.5};  // behind the start heading

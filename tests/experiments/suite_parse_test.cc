@@ -126,7 +126,7 @@ TEST(SuiteParse, ErrorsNameFileLineColumnAndKey) {
       {base + "colour: red\n", "suite.yaml:4:1: colour: expected one of the keys"},
       {base + "repetitions: 0\n", "suite.yaml:4:14: repetitions: expected a whole number in [1"},
       {base + "time_limit: -1\n", "suite.yaml:4:13: time_limit: expected a number in (0, 1000000]"},
-      {base + "motion_law: teleport\n", "motion_law: expected 'heading' or 'holonomic'"},
+      {base + "motion_law: teleport\n", "motion_law: expected 'thesis', 'heading' or 'holonomic'"},
       {base + "time_limit_factor: 0\n",
        "suite.yaml:4:20: time_limit_factor: expected a number in (0, 1000]"},
       {base + "time_limit: 5\ntime_limit_factor: 3\n",
