@@ -16,28 +16,10 @@ namespace {
 
 using testing::Box;
 using testing::ScanBoxes;
+using testing::WallWithDoorways;
 using testing::WallX;
 
 constexpr double kR = 0.3;  // thesis robot radius
-
-// A wall of thickness 0.1 m at x (front face), y in [-half_y, half_y], z in [-half_z, half_z],
-// with rectangular doorways (y0, y1, z0, z1) cut out. The pieces are boxes.
-std::vector<Box> WallWithDoorways(double x, double half_y, double half_z,
-                                  const std::vector<std::array<double, 4>>& doors) {
-  // Columns between doorways run the full height; above and below each doorway a lintel/sill.
-  std::vector<Box> boxes;
-  double y = -half_y;
-  std::vector<std::array<double, 4>> sorted = doors;
-  std::sort(sorted.begin(), sorted.end());
-  for (const auto& d : sorted) {
-    boxes.push_back(WallX(x, y, d[0], -half_z, half_z));
-    boxes.push_back(WallX(x, d[0], d[1], d[3], half_z));
-    boxes.push_back(WallX(x, d[0], d[1], -half_z, d[2]));
-    y = d[1];
-  }
-  boxes.push_back(WallX(x, y, half_y, -half_z, half_z));
-  return boxes;
-}
 
 bool Inside(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();

@@ -2,14 +2,19 @@
 
 // Synthetic range scans for ORM tests and benchmarks: analytic axis-aligned boxes in the robot
 // frame, seen by a range sensor with one ray through the centre of each sector of the ORM's
-// sector grid (spec section 1), as the thesis' 3 deg laser would see them. Header-only, Eigen only.
+// sector grid (spec section 1), as the thesis' 3 deg laser would see them, or on a grid of another
+// step (a coarser sensor than the sectors). Header-only: Eigen and environments/random_draws.h.
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <vector>
+
+#include "environments/random_draws.h"
 
 namespace oabench::orm::testing {
 
@@ -82,6 +87,60 @@ inline Box WallX(double x_m, double y_min, double y_max, double z_min, double z_
                  double thickness_m = 0.1) {
   return Box{Eigen::Vector3d(x_m + thickness_m / 2, (y_min + y_max) / 2, (z_min + z_max) / 2),
              Eigen::Vector3d(thickness_m / 2, (y_max - y_min) / 2, (z_max - z_min) / 2)};
+}
+
+// A wall of thickness 0.1 m at x (front face), y in [-half_y, half_y], z in [-half_z, half_z],
+// with rectangular doorways (y0, y1, z0, z1) cut out. The pieces are boxes.
+inline std::vector<Box> WallWithDoorways(double x, double half_y, double half_z,
+                                         const std::vector<std::array<double, 4>>& doors) {
+  // Columns between doorways run the full height; above and below each doorway a lintel/sill.
+  std::vector<Box> boxes;
+  double y = -half_y;
+  std::vector<std::array<double, 4>> sorted = doors;
+  std::sort(sorted.begin(), sorted.end());
+  for (const auto& d : sorted) {
+    boxes.push_back(WallX(x, y, d[0], -half_z, half_z));
+    boxes.push_back(WallX(x, d[0], d[1], d[3], half_z));
+    boxes.push_back(WallX(x, d[0], d[1], -half_z, d[2]));
+    y = d[1];
+  }
+  boxes.push_back(WallX(x, y, half_y, -half_z, half_z));
+  return boxes;
+}
+
+// What a real scanner adds to a scan: each return lost with probability `dropout`, and Gaussian
+// noise of `noise_stddev_m` on each range (the direction stays the ray's: a scanner's angles are
+// its grid). Seeded, with the simulator's fixed-algorithm draws, so a test repeats exactly.
+inline std::vector<Eigen::Vector3d> Degrade(const std::vector<Eigen::Vector3d>& points,
+                                            double dropout, double noise_stddev_m,
+                                            unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<Eigen::Vector3d> kept;
+  for (const Eigen::Vector3d& p : points) {
+    if (Bernoulli(rng, dropout)) continue;
+    const double range = p.norm();
+    const double noisy = std::max(0.05, range + Gaussian(rng, noise_stddev_m));
+    kept.push_back(p * (noisy / range));
+  }
+  return kept;
+}
+
+// The returns inside a field of view centred on the heading e_x: |azimuth| <= half the azimuth
+// field, |elevation| <= half the elevation field (degrees).
+inline std::vector<Eigen::Vector3d> KeepFieldOfView(const std::vector<Eigen::Vector3d>& points,
+                                                    double azimuth_fov_deg,
+                                                    double elevation_fov_deg) {
+  const double rad_per_deg = std::numbers::pi / 180.0;
+  std::vector<Eigen::Vector3d> kept;
+  for (const Eigen::Vector3d& p : points) {
+    const double azimuth = std::atan2(p.y(), p.x());
+    const double elevation = std::atan2(p.z(), std::hypot(p.x(), p.y()));
+    if (std::abs(azimuth) <= 0.5 * azimuth_fov_deg * rad_per_deg + 1e-9 &&
+        std::abs(elevation) <= 0.5 * elevation_fov_deg * rad_per_deg + 1e-9) {
+      kept.push_back(p);
+    }
+  }
+  return kept;
 }
 
 }  // namespace oabench::orm::testing
