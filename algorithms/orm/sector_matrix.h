@@ -21,6 +21,14 @@ namespace oabench::orm {
 // (h = |(x, y)|) lies below C, and one with y cos B - x sin B <= 0 lies at or before B: a
 // direction exactly on a border goes to the next column (row), as rounding half up does. A point
 // exactly on a pole (x = y = 0) has no azimuth; it goes to row SectorOf() gives for theta = 0.
+//
+// Contiguity follows the data's grid (spec section 1; README-selector.md, "Sector matrix"): a
+// range sensor coarser than the sectors (6 deg rays into 3 deg sectors) fills only every second
+// row and column, and sectors one apart would never both hold a point. So Build() measures the
+// data's step, in whole sectors, from the rows and columns that hold a point, and a sector's
+// neighbour one row (column) onward is the nearest row (column) holding data within that step,
+// else the row (column) one step away: the neighbour on the data's own grid. The step is 1 on
+// matched grids, and the neighbours are then exactly i +- 1, j +- 1.
 class SectorMatrix {
  public:
   static constexpr double kDefaultSectorSizeRad = 3.0 * std::numbers::pi / 180.0;
@@ -73,8 +81,25 @@ class SectorMatrix {
   }
   const Eigen::Vector3d& center_direction_at(int index) const { return center_directions_[index]; }
 
-  // Contiguity (spec section 1): two sectors are neighbours when their rows differ by at most one
-  // (modulo rows) and their columns by at most one (no wrap), and they are not the same sector.
+  // The data's step of the last Build(), in whole sectors (1 before the first Build()): how far
+  // apart neighbouring rays land, measured from the gaps between the rows, and between the
+  // columns, that hold a point (sector_matrix.cc, DataStepOfAxis(), says how).
+  int data_step() const { return data_step_; }
+  // The neighbouring rows of row i on the data's grid (wrapped): the nearest row holding a point
+  // within data_step() rows onward (next: toward larger i) or back, else the row data_step() away.
+  int next_row(int i) const { return next_row_[WrapRow(i)]; }
+  int previous_row(int i) const { return previous_row_[WrapRow(i)]; }
+  // The same for column j (no wrap, j in [0, columns)); -1 past the first or the last column.
+  int next_column(int j) const { return next_column_[j]; }
+  int previous_column(int j) const { return previous_column_[j]; }
+  // The same tables whole, indexed by j (for loops over many sectors).
+  std::span<const int> next_columns() const { return next_column_; }
+  std::span<const int> previous_columns() const { return previous_column_; }
+
+  // Contiguity (spec section 1): (i2, j2) neighbours (i1, j1) when its row is i1, next_row(i1) or
+  // previous_row(i1), its column j1, next_column(j1) or previous_column(j1), and it is not the
+  // same sector. With data_step() = 1: rows differing by at most one (modulo rows), columns by at
+  // most one (no wrap). Symmetric between occupied sectors.
   bool AreNeighbours(int i1, int j1, int i2, int j2) const;
   // Contiguous: neighbours and both occupied.
   bool AreContiguous(int i1, int j1, int i2, int j2) const {
@@ -84,6 +109,8 @@ class SectorMatrix {
  private:
   int BinIndex(const Eigen::Vector3d& direction_R) const;  // Index() of SectorOf()
   void BuildBins();
+  // data_step_ and the neighbour tables from row_has_data_ and column_has_data_.
+  void MeasureDataGrid();
 
   double sector_size_rad_;
   int rows_;
@@ -125,6 +152,16 @@ class SectorMatrix {
   std::vector<int> occupied_;
   size_t occupied_count_ = 0;
   int skipped_ = 0;
+  // The data's grid (see data_step()): per row and per column whether it holds a point, and the
+  // neighbour tables.
+  std::vector<int> row_has_data_;  // 0 or 1
+  std::vector<int> column_has_data_;
+  int data_step_ = 1;
+  int tables_step_ = 0;  // the step the tables below were made for (0: none yet)
+  std::vector<int> next_row_;
+  std::vector<int> previous_row_;
+  std::vector<int> next_column_;
+  std::vector<int> previous_column_;
 };
 
 }  // namespace oabench::orm

@@ -31,10 +31,11 @@ uint32_t NextPowerOfTwo(uint32_t n) {
   return p;
 }
 
-// The 8 neighbour offsets (row, column); the forward ones, (0, 1), (1, -1), (1, 0) and (1, 1),
-// visit every unordered neighbour pair once. Generation order: the gap candidates of a sector
-// are interleaved with its edge candidates in this order (ties in distance to the goal are broken
-// by generation order).
+// The 8 neighbour offsets (row, column) on the data's grid (-1: the previous row or column, 1: the
+// next, SectorMatrix::next_row() and so on); the forward ones, (0, 1), (1, -1), (1, 0) and
+// (1, 1), visit every unordered neighbour pair once (the relation is symmetric). Generation
+// order: the gap candidates of a sector are interleaved with its edge candidates in this order
+// (ties in distance to the goal are broken by generation order).
 struct Offset {
   int di;
   int dj;
@@ -105,15 +106,23 @@ void SubgoalSelector::GenerateRaw(const SectorMatrix& sectors, const Eigen::Vect
   const std::span<const int> slots = sectors.slots();
   const double diameter2 = diameter * diameter;
   // Row by row over the row-major occupied list: the row bases of the previous, this and the
-  // next row (the azimuth wraps) once per row, no division per sector.
+  // next row once per row, no division per sector. Neighbours are taken on the data's grid
+  // (SectorMatrix::data_step(): i +- 1 and j +- 1 when it matches the sectors; the rows and
+  // columns of the neighbouring rays when the data is coarser), the azimuth wrapping.
   const int* slot_table = slots.data();
+  // Local pointers: AddRaw()'s stores could alias the tables for all the compiler knows, and it
+  // would reload them per sector.
+  const int* previous_columns = sectors.previous_columns().data();
+  const int* next_columns = sectors.next_columns().data();
   size_t s = 0;
   for (int i = 0; i < rows && s < occupied.size(); ++i) {
-    const int base[3] = {(i == 0 ? rows - 1 : i - 1) * columns, i * columns,
-                         (i + 1 == rows ? 0 : i + 1) * columns};
+    const int base[3] = {sectors.previous_row(i) * columns, i * columns,
+                         sectors.next_row(i) * columns};
     const int row_end = base[1] + columns;
     for (; s < occupied.size() && occupied[s] < row_end; ++s) {
       const int j = occupied[s] - base[1];
+      // The neighbouring columns, -1 past the poles.
+      const int column[3] = {previous_columns[j], j, next_columns[j]};
       const Eigen::Vector3d& p = points[s];
       // One pass over the 8 neighbours.
       // Gap candidates (thesis 3.2, item 1): contiguous sectors whose points are farther apart than
@@ -125,12 +134,15 @@ void SubgoalSelector::GenerateRaw(const SectorMatrix& sectors, const Eigen::Vect
       // direction that points toward the empty sector's centre direction.
       // Most sectors of a scan are inside a surface: all eight neighbours occupied, so no edge
       // candidate, and only the four forward gap tests (in kNeighbours' order).
-      if (j > 0 && j + 1 < columns) {
-        const int* up = slot_table + base[0] + j;
-        const int* mid = slot_table + base[1] + j;
-        const int* down = slot_table + base[2] + j;
-        if ((up[-1] | up[0] | up[1] | mid[-1] | mid[1] | down[-1] | down[0] | down[1]) >= 0) {
-          for (const int slot : {mid[1], down[-1], down[0], down[1]}) {
+      const int before = column[0];
+      const int after = column[2];
+      if (before >= 0 && after >= 0) {
+        const int* up = slot_table + base[0];
+        const int* mid = slot_table + base[1];
+        const int* down = slot_table + base[2];
+        if ((up[before] | up[j] | up[after] | mid[before] | mid[after] | down[before] | down[j] |
+             down[after]) >= 0) {
+          for (const int slot : {mid[after], down[before], down[j], down[after]}) {
             const Eigen::Vector3d& q = points[slot];
             if ((p - q).squaredNorm() > diameter2) {
               AddRaw(0.5 * (p + q), TargetKind::kGapCandidate, goal_R);
@@ -139,11 +151,12 @@ void SubgoalSelector::GenerateRaw(const SectorMatrix& sectors, const Eigen::Vect
           continue;
         }
       }
-      Eigen::Vector3d u_p;
+      // Initialised only to keep the compiler from warning: set before its first use.
+      Eigen::Vector3d u_p = Eigen::Vector3d::Zero();
       bool have_u_p = false;
       for (const auto& offset : kNeighbours) {
-        const int j2 = j + offset.dj;
-        if (j2 < 0 || j2 >= columns) continue;
+        const int j2 = column[offset.dj + 1];
+        if (j2 < 0) continue;
         const int k2 = base[offset.di + 1] + j2;
         const int slot = slots[k2];
         if (slot >= 0) {

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "environments/random_draws.h"
+#include "tests/orm/random_scenes.h"
+#include "tests/orm/synthetic_scan.h"
 
 namespace oabench::orm {
 namespace {
@@ -306,6 +308,146 @@ TEST(SectorMatrixTest, BuildKeepsTheNearestPointOfEverySectorOfSectorOf) {
       }
     }
   }
+}
+
+// A closed room around the robot (floor, ceiling, four walls) with a few boxes inside: every
+// ray hits something, as in the suite's scenes.
+std::vector<testing::Box> RoomWithBoxes() {
+  using testing::Box;
+  return {Box{{0, 0, -1.55}, {6, 6, 0.05}}, Box{{0, 0, 2.05}, {6, 6, 0.05}},
+          Box{{5.05, 0, 0}, {0.05, 6, 2}},  Box{{-5.05, 0, 0}, {0.05, 6, 2}},
+          Box{{0, 5.05, 0}, {6, 0.05, 2}},  Box{{0, -5.05, 0}, {6, 0.05, 2}},
+          Box{{2, 1, 0}, {0.3, 0.4, 1}},    Box{{-1, -2.5, -0.5}, {0.5, 0.2, 0.8}}};
+}
+
+// The data's step (sector_matrix.h, data_step()): how many sectors apart a sensor's neighbouring
+// rays land. A sensor of s deg into 3 deg sectors: s / 3 sectors, rounded up when the rays land
+// 1 and 2 (or 2 and 3) sectors apart in turn.
+TEST(SectorMatrixTest, DataStepIsHowManySectorsApartTheSensorsRaysLand) {
+  struct Case {
+    double sensor_deg;
+    double sector_deg;
+    int step;
+  };
+  for (const Case& c : {Case{3, 3, 1}, Case{6, 3, 2}, Case{9, 3, 3}, Case{12, 3, 4},
+                        Case{4, 3, 2}, Case{5, 3, 2}, Case{7, 3, 3}, Case{6, 2, 3},
+                        Case{6, 1.5, 4}, Case{2, 2, 1}, Case{12, 6, 2}, Case{6, 6, 1}}) {
+    SectorMatrix m(c.sector_deg * kDeg);
+    m.Build(testing::ScanBoxes(RoomWithBoxes(), c.sensor_deg * kDeg));
+    EXPECT_EQ(m.data_step(), c.step) << c.sensor_deg << " deg rays into " << c.sector_deg
+                                     << " deg sectors";
+  }
+}
+
+// What a real scan adds does not move the step: dropout (a row or column holds data when any of
+// its sectors does), range noise (directions stay on the grid), a partial field of view (its
+// borders are free space, not gaps of the grid). The same holds on a matched grid: step 1.
+TEST(SectorMatrixTest, DataStepIgnoresDropoutNoiseAndAPartialFieldOfView) {
+  for (const double sensor_deg : {3.0, 6.0}) {
+    const std::vector<Eigen::Vector3d> scan =
+        testing::ScanBoxes(RoomWithBoxes(), sensor_deg * kDeg);
+    for (const double dropout : {0.05, 0.3, 0.6}) {
+      SectorMatrix m;
+      m.Build(testing::Degrade(scan, dropout, 0.03, 11));
+      EXPECT_EQ(m.data_step(), sensor_deg / 3) << sensor_deg << " deg, dropout " << dropout;
+    }
+    // The last: a 2D scanner's ring, one column (that axis has no gaps and does not vote).
+    for (const auto& [azimuth_fov, elevation_fov] :
+         {std::pair{120.0, 60.0}, std::pair{360.0, 30.0}, std::pair{60.0, 180.0},
+          std::pair{360.0, 0.0}}) {
+      SectorMatrix m;
+      m.Build(testing::KeepFieldOfView(scan, azimuth_fov, elevation_fov));
+      EXPECT_EQ(m.data_step(), sensor_deg / 3)
+          << sensor_deg << " deg, field of view " << azimuth_fov << " x " << elevation_fov;
+    }
+  }
+}
+
+// Matched data whose rows (or columns) are not all filled must keep step 1: a fence of thin posts
+// with one free row between posts, without a floor, leaves every second row empty at every
+// elevation, which alone looks like 6 deg data; its columns (each post is seen from top to
+// bottom) show the 3 deg grid. Too little data to tell (a few points) is step 1 too.
+TEST(SectorMatrixTest, MatchedDataWithEmptyRowsOrFewPointsKeepsStepOne) {
+  std::vector<testing::Box> fence;
+  for (int k = -10; k <= 10; ++k) {
+    // Posts 4 cm wide every 6 deg of azimuth, 3 m away: each fills one 3 deg row.
+    const double theta = 6.0 * k * kDeg;
+    fence.push_back({{3.0 * std::cos(theta), 3.0 * std::sin(theta), 0.0}, {0.02, 0.02, 1.5}});
+  }
+  SectorMatrix m;
+  m.Build(testing::ScanBoxes(fence));
+  int filled_rows = 0;
+  for (int i = 0; i < m.rows(); ++i) {
+    bool filled = false;
+    for (int j = 0; j < m.columns(); ++j) filled |= m.occupied(i, j);
+    filled_rows += filled;
+  }
+  // Along the rows alone this is 6 deg data (21 rows two apart); the columns say 3 deg.
+  ASSERT_EQ(filled_rows, 21) << "one row per post";
+  EXPECT_EQ(m.data_step(), 1);
+
+  m.Build(std::vector<Eigen::Vector3d>{Spherical(0.0, 0.0, 2.0), Spherical(6 * kDeg, 0.0, 2.0),
+                                       Spherical(0.0, 6 * kDeg, 2.0)});
+  EXPECT_EQ(m.data_step(), 1);
+  m.Build({});
+  EXPECT_EQ(m.data_step(), 1);
+}
+
+// A scattered cloud (not a scan: no grid at all) keeps the neighbours of the sectors: its gaps
+// between filled rows are spread over many lengths, which no coarse grid gives. A few dozen
+// points can pass for a grid by chance (measured: 1 of 25,000 clouds of 3 to 40 clusters; with a
+// share of longer gaps instead of their even spread as the test of a step between whole sectors,
+// 44 of 500), so the bound is a rate.
+TEST(SectorMatrixTest, ScatteredCloudsKeepStepOne) {
+  std::mt19937_64 rng(23);
+  SectorMatrix m;
+  int clouds = 0;
+  int coarse = 0;
+  for (const auto& [clusters, points] : {std::pair{3, 6}, std::pair{6, 40}, std::pair{10, 100}}) {
+    for (int k = 0; k < 1000; ++k) {
+      const testing::RandomScene scene = testing::MakeRandomScene(rng, clusters, points);
+      m.Build(scene.points_R);
+      coarse += m.data_step() != 1;
+      ++clouds;
+    }
+  }
+  EXPECT_LE(coarse, clouds / 1000) << coarse << " of " << clouds;
+}
+
+// On 6 deg data in 3 deg sectors the neighbours are the sectors two away, across the azimuth
+// wrap too; a row (column) without data within the step gives the one a step away, and there is
+// no column past a pole.
+TEST(SectorMatrixTest, NeighboursFollowTheDataGridAcrossTheWrapAndAtThePoles) {
+  SectorMatrix m;
+  m.Build(testing::ScanBoxes(RoomWithBoxes(), 6 * kDeg));
+  ASSERT_EQ(m.data_step(), 2);
+  EXPECT_EQ(m.next_row(118), 0);
+  EXPECT_EQ(m.previous_row(0), 118);
+  EXPECT_EQ(m.next_row(30), 32);
+  EXPECT_EQ(m.previous_row(31), 30);  // an empty row's neighbours: the rows with data beside it
+  EXPECT_EQ(m.next_row(31), 32);
+  EXPECT_EQ(m.next_column(58), 60);
+  EXPECT_EQ(m.next_column(60), -1);
+  EXPECT_EQ(m.previous_column(0), -1);
+  EXPECT_EQ(m.previous_column(2), 0);
+  ASSERT_TRUE(m.occupied(0, 30) && m.occupied(118, 30) && m.occupied(2, 32));
+  EXPECT_TRUE(m.AreContiguous(0, 30, 118, 30));
+  EXPECT_TRUE(m.AreContiguous(118, 30, 0, 30));
+  EXPECT_TRUE(m.AreContiguous(0, 30, 2, 32));
+  EXPECT_FALSE(m.AreNeighbours(0, 30, 1, 30));  // between the rays: on no ray of the grid
+  EXPECT_FALSE(m.AreNeighbours(0, 30, 4, 30));
+  EXPECT_FALSE(m.AreContiguous(0, 30, 0, 31));  // column 31 holds no data
+
+  // The same scan seen through a 120 deg azimuth field: the field's first row has no row with
+  // data before it within the step, so its neighbour there is the row a step away (empty: an
+  // edge against free space).
+  m.Build(testing::KeepFieldOfView(testing::ScanBoxes(RoomWithBoxes(), 6 * kDeg), 120, 180));
+  ASSERT_EQ(m.data_step(), 2);
+  const int first = m.SectorOf(Spherical(60 * kDeg, 0.0, 1.0)).first;
+  EXPECT_EQ(first, 40);
+  EXPECT_EQ(m.previous_row(first), 38);
+  EXPECT_FALSE(m.occupied(38, 30));
+  EXPECT_EQ(m.next_row(first), 42);
 }
 
 }  // namespace
