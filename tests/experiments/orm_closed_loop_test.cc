@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "algorithms/orm/orm_avoider.h"
@@ -133,6 +134,35 @@ TEST(OrmClosedLoop, WallSceneOscillatesWithoutTargetPersistence) {
   const Episode episode = RunOrm(scene, literal);
   ASSERT_TRUE(episode.metrics.oscillation_headline().has_value());
   EXPECT_GT(*episode.metrics.oscillation_headline(), 6.0);  // measured 21.9
+}
+
+// Sensor grid vs sector grid (README-selector.md, "Sector matrix"): scenes/examples/wall.yaml
+// seen by a 6 deg sensor. Contiguity follows the data's grid, so 3 deg sectors drive the robot
+// exactly as 6 deg sectors do, step for step. When contiguity was i +- 1, j +- 1 whatever the data,
+// the 3 deg sectors saw no two contiguous sectors (no gap candidate, an edge beside every point)
+// and the robot collided after 55 s; on 6 deg sectors it reaches the goal in 37.5 s.
+TEST(OrmClosedLoop, CoarseSensorOnFinerSectorsDrivesAsOnSectorsOfItsOwnSize) {
+  // A path, not std::string + "...": GCC 12 warns falsely (-Warray-bounds) about the latter here.
+  Scene scene = LoadScene(
+      (std::filesystem::path(OABENCH_SOURCE_DIR) / "scenes" / "examples" / "wall.yaml").string());
+  scene.sensor.resolution_deg = 6;
+  OrmAvoider::Parameters fine;
+  fine.sector_size_deg = 3;
+  OrmAvoider::Parameters matched;
+  matched.sector_size_deg = 6;
+  const Episode on_fine = RunOrm(scene, fine);
+  const Episode on_matched = RunOrm(scene, matched);
+  ExpectReachedWithoutCollision(on_matched, scene);
+  EXPECT_EQ(on_fine.trace.outcome, on_matched.trace.outcome);
+  ASSERT_EQ(on_fine.trace.debug_names, on_matched.trace.debug_names);
+  ASSERT_EQ(on_fine.trace.rows.size(), on_matched.trace.rows.size());
+  for (size_t k = 0; k < on_fine.trace.rows.size(); ++k) {
+    const TraceRow& a = on_fine.trace.rows[k];
+    const TraceRow& b = on_matched.trace.rows[k];
+    ASSERT_EQ(a.position_W, b.position_W) << "step " << k;
+    ASSERT_EQ(a.direction_W, b.direction_W) << "step " << k;
+    ASSERT_EQ(a.debug, b.debug) << "step " << k;  // target, candidates, case, u_dom, ...
+  }
 }
 
 }  // namespace
