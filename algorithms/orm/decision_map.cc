@@ -40,14 +40,14 @@ void BuildDecisionMap(const OrmAvoider& avoider, const Eigen::Vector3d& goal_R, 
   }
 
   // The direction stage again, for its constraints (the avoider keeps its solver private).
-  DirectionSolver solver;
+  DirectionSolver solver(avoider.solver_options());
   const SectorMatrix& sectors = avoider.sectors();
   solver.Solve(sectors.points(), avoider.selection().target_R, radius_m, security_distance_m,
-               &out->solution);
+               &out->solution, sectors.occupied_sectors(), avoider.last_up_R());
   const DirectionSolution& own = avoider.solution();
   out->matches_avoider = out->solution.case_number == own.case_number &&
                          (out->solution.direction_R - own.direction_R).norm() < 1e-12;
-  const SubspacePlanes planes = SubspacePlanes::FromTarget(out->solution.target_direction_R);
+  const SubspacePlanes& planes = solver.planes();
   const auto constraints = solver.constraints();
   out->constraints_per_subspace = {0, 0, 0, 0};
   for (const MotionConstraint& c : constraints) ++out->constraints_per_subspace[c.subspace];

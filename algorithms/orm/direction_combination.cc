@@ -26,9 +26,21 @@ Eigen::Vector3d MeanDirection(const Eigen::Vector3d& a, const Eigen::Vector3d& b
   return PerpendicularToward(a, toward);
 }
 
+Eigen::Vector3d SubspaceDirectionSum(const std::array<bool, 4>& in_set,
+                                     const std::array<Eigen::Vector3d, 4>& u_dom,
+                                     const Eigen::Vector3d& u_t) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int g = 0; g < 4; ++g) {
+    if (in_set[g]) sum += u_dom[g];
+  }
+  const double n = sum.norm();
+  return n > kVanish ? Eigen::Vector3d(sum / n) : u_t;
+}
+
 Eigen::Vector3d CombineSubspaceDirections(const std::array<bool, 4>& in_set,
                                           const std::array<Eigen::Vector3d, 4>& u_dom,
-                                          const Eigen::Vector3d& u_t, int* case_number) {
+                                          const Eigen::Vector3d& u_t, const Eigen::Vector3d& side,
+                                          int* case_number) {
   const int count = in_set[0] + in_set[1] + in_set[2] + in_set[3];
   *case_number = count + 1;
   if (count <= 0) {
@@ -58,21 +70,22 @@ Eigen::Vector3d CombineSubspaceDirections(const std::array<bool, 4>& in_set,
     }
     const int pair_a = third == kTL || third == kDR ? kTR : kTL;
     const int pair_b = Opposite(static_cast<Subspace>(pair_a));
-    const Eigen::Vector3d pair_mean = MeanDirection(u_dom[pair_a], u_dom[pair_b], u_t);
-    return MeanDirection(pair_mean, u_dom[third], u_t);
+    // A pair of opposite directions is resolved toward the third, the only other direction.
+    const Eigen::Vector3d pair_mean = MeanDirection(u_dom[pair_a], u_dom[pair_b], u_dom[third]);
+    return MeanDirection(pair_mean, u_dom[third], side);
   }
   // Case 5, eqs. 3.26-3.30.
   const Eigen::Vector3d& u_tl = u_dom[kTL];
   const Eigen::Vector3d& u_dr = u_dom[kDR];
   const Eigen::Vector3d& u_tr = u_dom[kTR];
   const Eigen::Vector3d& u_dl = u_dom[kDL];
-  const Eigen::Vector3d m_e = MeanDirection(u_tl, u_dr, u_t);
-  const Eigen::Vector3d m_f = MeanDirection(u_tr, u_dl, u_t);
+  const Eigen::Vector3d m_e = MeanDirection(u_tl, u_dr, side);
+  const Eigen::Vector3d m_f = MeanDirection(u_tr, u_dl, side);
   const Eigen::Vector3d c_e = u_tl.cross(u_dr);
   const Eigen::Vector3d c_f = u_tr.cross(u_dl);
   const bool e_defined = c_e.norm() > kVanish;
   const bool f_defined = c_f.norm() > kVanish;
-  const Eigen::Vector3d m_ef = MeanDirection(m_e, m_f, u_t);
+  const Eigen::Vector3d m_ef = MeanDirection(m_e, m_f, side);
   Eigen::Vector3d n_e =
       e_defined ? Eigen::Vector3d(c_e.cross(m_e).normalized()) : Eigen::Vector3d::Zero();
   Eigen::Vector3d n_f =
@@ -83,9 +96,9 @@ Eigen::Vector3d CombineSubspaceDirections(const std::array<bool, 4>& in_set,
     const double n = line.norm();
     if (n > kVanish) {
       result = line / n;
-      double side = result.dot(u_t);
-      if (side == 0.0) side = result.dot(m_e + m_f);
-      if (side < 0.0) result = -result;
+      double sign = result.dot(side);
+      if (sign == 0.0) sign = result.dot(u_t);
+      if (sign < 0.0) result = -result;
       return result;
     }
     // E and F coincide.

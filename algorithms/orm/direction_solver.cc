@@ -76,6 +76,51 @@ DirectionSolver::DirectionSolver(const Options& options)
   for (int g = 0; g < 4; ++g) {
     bits_[g].assign(static_cast<size_t>(rows_) * words_ + kRegisterWords, 0);
   }
+  close_bits_.assign(static_cast<size_t>(rows_) * words_ + kRegisterWords, 0);
+}
+
+bool DirectionSolver::FreeDirectionsExist(double security_zone_m, const Eigen::Vector3d& u_t) {
+  if (!options_.free_directions_from_close_points) {
+    return FindFreeDirection({rasterised_[0] ? &bits_[0] : nullptr,
+                              rasterised_[1] ? &bits_[1] : nullptr,
+                              rasterised_[2] ? &bits_[2] : nullptr,
+                              rasterised_[3] ? &bits_[3] : nullptr},
+                             hull_normals_);
+  }
+  close_all_.clear();
+  for (int g = 0; g < 4; ++g) {
+    close_members_[g].clear();
+    for (int index : members_[g]) {
+      if (constraints_[index].distance_m <= security_zone_m) close_members_[g].push_back(index);
+    }
+    close_all_.insert(close_all_.end(), close_members_[g].begin(), close_members_[g].end());
+  }
+  if (close_all_.empty()) return true;
+  // All of them, covered or not: a cone inside its neighbours' union may be the only close one,
+  // and with the cells given only the boundary search's cones have their coordinates.
+  for (int index : close_all_) SetSphericalCoordinates(index);
+  Rasterise(close_all_, &close_bits_);
+  for (int g = 0; g < 4; ++g) BuildHull(close_members_[g], u_t, &close_hulls_[g]);
+  return FindFreeDirection({&close_bits_, nullptr, nullptr, nullptr}, close_hulls_);
+}
+
+void DirectionSolver::CombineDirections(const Eigen::Vector3d& u_t, double security_distance_m,
+                                        double radius_m, DirectionSolution* out) const {
+  const std::array<bool, 4>& in_set = out->target_in_subspace_set;
+  const Eigen::Vector3d sum_side = SubspaceDirectionSum(in_set, out->u_dom, u_t);
+  const bool sum_first = options_.case5_sign == Case5Sign::kSubspaceSum;
+  out->direction_R =
+      CombineSubspaceDirections(in_set, out->u_dom, u_t, sum_first ? sum_side : u_t,
+                                &out->case_number);
+  out->case5_reversed = false;
+  if (out->case_number != 5) return;
+  if (options_.case5_sign == Case5Sign::kTargetUnlessBlocked &&
+      SweepTouchesAPoint(constraints(), out->direction_R, security_distance_m, radius_m)) {
+    out->direction_R =
+        CombineSubspaceDirections(in_set, out->u_dom, u_t, sum_side, &out->case_number);
+    out->case5_reversed = true;
+  }
+  out->direction_R = CentredLine(out->direction_R, out->u_dom, options_.case5_centring);
 }
 
 void DirectionSolver::PruneSubspace(int g) {
@@ -174,15 +219,14 @@ namespace {
 
 }  // namespace
 
-void DirectionSolver::Rasterise(int g) {
-  uint64_t* const bits = bits_[g].data();
-  std::fill(bits_[g].begin(), bits_[g].end(), uint64_t{0});
+void DirectionSolver::Rasterise(const std::vector<int>& members, std::vector<uint64_t>* bitset) {
+  uint64_t* const bits = bitset->data();
+  std::fill(bitset->begin(), bitset->end(), uint64_t{0});
   const int words = words_;
   const int cols = cols_;
   const bool skip = options_.coarse_raster;
   // Widest cones first: they cover most of the union, so the rows of the narrower cones that
   // follow are often covered already and skipped (counting sort on gamma, descending).
-  const std::vector<int>& members = boundary_members_[g];
   constexpr int kBins = 64;
   std::array<int, kBins + 1> bin_start{};
   auto bin_of = [](double gamma) {
@@ -330,11 +374,11 @@ void DirectionSolver::Rasterise(int g) {
       for (int j = j_lo; j <= j_hi; ++j) cover_row(j);
     }
   }
-  rasterised_[g] = true;
 }
 
-void DirectionSolver::BuildHull(int g, const Eigen::Vector3d& u_t) {
-  std::vector<Eigen::Vector3d>& hull = hull_normals_[g];
+void DirectionSolver::BuildHull(const std::vector<int>& members, const Eigen::Vector3d& u_t,
+                                std::vector<Eigen::Vector3d>* hull_out) {
+  std::vector<Eigen::Vector3d>& hull = *hull_out;
   hull.clear();
   chart_.clear();
   hull_index_.clear();
@@ -343,10 +387,10 @@ void DirectionSolver::BuildHull(int g, const Eigen::Vector3d& u_t) {
   // rays of cone(nD_i) are the vertices of the convex hull of the charted points.
   const Eigen::Vector3d b1 = PerpendicularToward(u_t, Eigen::Vector3d::UnitZ());
   const Eigen::Vector3d b2 = u_t.cross(b1);
-  chart_.resize(members_[g].size());
-  hull_index_.resize(members_[g].size());
+  chart_.resize(members.size());
+  hull_index_.resize(members.size());
   int count = 0;
-  for (int index : members_[g]) {
+  for (int index : members) {
     const Eigen::Vector3d& n = constraints_[index].n_D;
     const double depth = -n.dot(u_t);
     if (!(depth > 0.0)) continue;  // degenerate nD = 0: D+ is empty
@@ -478,14 +522,16 @@ bool DirectionSolver::IsBoundaryCell(int g, int row, int col) const {
   return open && InFree1(g, CellDirection(row, col), 0.0);
 }
 
-bool DirectionSolver::FindFreeDirection() const {
+bool DirectionSolver::FindFreeDirection(
+    const std::array<const std::vector<uint64_t>*, 4>& coverage,
+    const std::array<std::vector<Eigen::Vector3d>, 4>& hulls) const {
   // Word by word: the cells no subspace's cones cover, then each of those against the S1 sets.
   for (int j = 0; j < rows_; ++j) {
     for (int w = 0; w < words_; ++w) {
       const int at = j * words_ + w;
       uint64_t open = valid_[w];
-      for (int g = 0; g < 4; ++g) {
-        if (rasterised_[g]) open &= ~bits_[g][at];
+      for (const std::vector<uint64_t>* bits : coverage) {
+        if (bits != nullptr) open &= ~(*bits)[at];
       }
       while (open != 0) {
         const int k = w * 64 + std::countr_zero(open);
@@ -495,7 +541,7 @@ bool DirectionSolver::FindFreeDirection() const {
         bool in_s1 = false;
         for (int g = 0; g < 4 && !in_s1; ++g) {
           if (IsLeftSubspace(static_cast<Subspace>(g)) != left) continue;
-          for (const Eigen::Vector3d& n : hull_normals_[g]) {
+          for (const Eigen::Vector3d& n : hulls[g]) {
             if (v.dot(n) > 0.0) {
               in_s1 = true;
               break;
@@ -1046,7 +1092,7 @@ void DirectionSolver::SetSphericalCoordinates(int index) {
 void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
                             const Eigen::Vector3d& target_R, double radius_m,
                             double security_distance_m, DirectionSolution* out,
-                            std::span<const int> point_cells) {
+                            std::span<const int> point_cells, const Eigen::Vector3d& up_R) {
   const bool cells_given = !point_cells.empty();
   if (cells_given) {
     if (point_cells.size() != points_R.size()) {
@@ -1063,7 +1109,8 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
     }
   }
   const Eigen::Vector3d u_t = TargetDirection(target_R);
-  planes_ = SubspacePlanes::FromTarget(u_t);
+  planes_ = options_.level_subspaces ? SubspacePlanes::FromTargetAndVertical(u_t, up_R)
+                                      : SubspacePlanes::FromTarget(u_t);
   if (constraints_.size() < points_R.size()) {
     constraints_.resize(points_R.size());
     cones_.resize(points_R.size());
@@ -1081,11 +1128,22 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
   // others, and anything unusual, go through ComputeConstraint itself.
   const double k = radius_m + security_distance_m;
   const double far_d2 = k > 0.0 ? k * k : std::numeric_limits<double>::infinity();
+  const double range_m = target_R.allFinite() ? target_R.norm() + radius_m
+                                              : std::numeric_limits<double>::infinity();
+  const double range_d2 = options_.only_points_nearer_than_target
+                              ? range_m * range_m
+                              : std::numeric_limits<double>::infinity();
+  out->beyond_target_points = 0;
+  int close = 0;
   int n = 0;
   for (size_t point = 0; point < points_R.size(); ++point) {
     const Eigen::Vector3d& p = points_R[point];
     MotionConstraint& c = constraints_[n];
     const double d2 = p.squaredNorm();
+    if (d2 > range_d2 && d2 < std::numeric_limits<double>::infinity()) {
+      ++out->beyond_target_points;
+      continue;
+    }
     bool done = false;
     if (d2 > far_d2 && d2 < std::numeric_limits<double>::infinity()) {
       const double d = std::sqrt(d2);
@@ -1109,6 +1167,7 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
       ++out->skipped_points;
       continue;
     }
+    close += c.distance_m <= k;
     ConeData& cone = cones_[n];
     if (cells_given) {
       cone_cell_[n] = point_cells[point];
@@ -1126,6 +1185,7 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
   }
   constraint_count_ = n;
   out->used_points = n;
+  out->close_points = close;
   int in_count = 0;
   for (int g = 0; g < 4; ++g) {
     out->point_count[g] = static_cast<int>(members_[g].size());
@@ -1145,6 +1205,7 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
   }
   if (in_count == 0 && !options_.all_subspaces) {
     out->case_number = 1;
+    out->case5_reversed = false;
     out->free_directions_exist = true;
     out->direction_R = u_t;
     return;
@@ -1164,10 +1225,11 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
     if (cells_given) {
       for (int index : boundary_members_[g]) SetSphericalCoordinates(index);
     }
-    Rasterise(g);
-    BuildHull(g, u_t);
+    Rasterise(boundary_members_[g], &bits_[g]);
+    rasterised_[g] = true;
+    BuildHull(members_[g], u_t, &hull_normals_[g]);
   }
-  out->free_directions_exist = in_count == 0 || FindFreeDirection();
+  out->free_directions_exist = in_count == 0 || FreeDirectionsExist(k, u_t);
   const Eigen::Vector3d reference =
       out->free_directions_exist ? u_t : Eigen::Vector3d(Eigen::Vector3d::UnitX());
   for (int g = 0; g < 4; ++g) {
@@ -1178,8 +1240,7 @@ void DirectionSolver::Solve(std::span<const Eigen::Vector3d> points_R,
       out->u_dom[g] = LeastDepth(g, reference);
     }
   }
-  out->direction_R =
-      CombineSubspaceDirections(out->target_in_subspace_set, out->u_dom, u_t, &out->case_number);
+  CombineDirections(u_t, security_distance_m, radius_m, out);
   if (!out->direction_R.allFinite() || !(out->direction_R.norm() > 0.5)) {
     out->direction_R = u_t;  // never reached by construction; keeps the no-NaN promise
   }

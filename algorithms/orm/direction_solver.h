@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "algorithms/orm/case5_line.h"
 #include "algorithms/orm/covered_cones.h"
 #include "algorithms/orm/direction_combination.h"
 #include "algorithms/orm/motion_constraints.h"
@@ -34,6 +35,10 @@ struct DirectionSolution {
   // covered_cones.h); 0 where the subspace was not searched.
   std::array<int, 4> boundary_cone_count = {0, 0, 0, 0};
   int used_points = 0;     // points that gave a constraint
+  int beyond_target_points = 0;  // left out: farther than the target plus R (Options)
+  int close_points = 0;          // constraining points inside the security zone, d <= R + Ds
+  // Case 5's line was turned away from the target's side (Case5Sign::kTargetUnlessBlocked).
+  bool case5_reversed = false;
   int skipped_points = 0;  // non-finite points and points at the centre
 };
 
@@ -87,6 +92,23 @@ class DirectionSolver {
     // The cell of the neighbour grid of that test: the sector size, so that each sector's point
     // lies in its sector's cell.
     double neighbour_cell_rad = 3.0 * std::numbers::pi / 180.0;
+    // The defaults below are the thesis' literal rules; OrmAvoider chooses its own (its README).
+    // Which sensed points constrain the motion (docs/orm3d-method.md section 4, "Which points
+    // constrain the motion"): every point (false), or only the points no farther than the target
+    // plus R (true, the rule of the public 2D ORM), so that walls behind the target constrain
+    // nothing.
+    bool only_points_nearer_than_target = false;
+    // Which constraints decide whether SD is empty, and so whether each u_dom is the boundary
+    // direction nearest the target or nearest the heading (eq. 3.19, "the robot navigates among
+    // close obstacles"): every constraining point (false), or only the points inside the
+    // security zone, d <= R + Ds (true); with no such point SD is not empty.
+    bool free_directions_from_close_points = false;
+    // The subspaces from the target and the world's vertical alone (true;
+    // SubspacePlanes::FromTargetAndVertical) or with the thesis' plane A of the robot (false).
+    bool level_subspaces = false;
+    // Case 5's sign and centring (case5_line.h).
+    Case5Sign case5_sign = Case5Sign::kTarget;
+    double case5_centring = 0.0;
   };
 
   DirectionSolver();
@@ -97,12 +119,16 @@ class DirectionSolver {
   // point_cells: empty, or per point its cell of the covered-cone test's grid (CoveredCones::
   // CellOf), e.g. SectorMatrix::occupied_sectors() when neighbour_cell_rad is the sector size;
   // then only the kept cones get their spherical coordinates. Throws std::invalid_argument when
-  // it is neither empty nor one valid cell per point.
+  // it is neither empty nor one valid cell per point. up_R: the world's vertical in the robot
+  // frame (unit), for Options::level_subspaces; a robot that never rolls has it near e_z.
   void Solve(std::span<const Eigen::Vector3d> points_R, const Eigen::Vector3d& target_R,
              double radius_m, double security_distance_m, DirectionSolution* out,
-             std::span<const int> point_cells = {});
+             std::span<const int> point_cells = {},
+             const Eigen::Vector3d& up_R = Eigen::Vector3d::UnitZ());
 
   const Options& options() const { return options_; }
+  // The subspace planes of the last Solve().
+  const SubspacePlanes& planes() const { return planes_; }
   // Cones of the last Solve() that shape the subspace unions: every cone, less the contained
   // ones where they were dropped (only the no-boundary rule, whose depth scan costs per cone,
   // drops them; the raster skips their rows anyway).
@@ -147,8 +173,10 @@ class DirectionSolver {
   void PruneSubspace(int subspace);
   // Marks the cells of G's cone union in bits_[G]. Cones go widest first, and a row is skipped
   // when the columns the cone can reach there are covered already (Options::coarse_raster).
-  void Rasterise(int subspace);
-  void BuildHull(int subspace, const Eigen::Vector3d& u_t);
+  void Rasterise(const std::vector<int>& members, std::vector<uint64_t>* bits);
+  // The extreme normals of the cone {v : v . nD_i <= 0} over `members` (one subspace's points).
+  void BuildHull(const std::vector<int>& members, const Eigen::Vector3d& u_t,
+                 std::vector<Eigen::Vector3d>* hull);
   bool InSideOf(int subspace, const Eigen::Vector3d& v) const;
   // v outside every S1 of subspace G (closure with tolerance `tol`).
   bool InFree1(int subspace, const Eigen::Vector3d& v, double tol) const;
@@ -158,7 +186,16 @@ class DirectionSolver {
     return (bits_[subspace][row * words_ + (col >> 6)] >> (col & 63)) & 1;
   }
   bool IsBoundaryCell(int subspace, int row, int col) const;
-  bool FindFreeDirection() const;
+  // A cell centre outside every cone of the given coverage bitsets (null: none) and outside the
+  // S1 sets given by each subspace's hull normals.
+  bool FindFreeDirection(const std::array<const std::vector<uint64_t>*, 4>& coverage,
+                         const std::array<std::vector<Eigen::Vector3d>, 4>& hulls) const;
+  // Whether SD holds a direction, over the points Options::free_directions_from_close_points
+  // says.
+  bool FreeDirectionsExist(double security_zone_m, const Eigen::Vector3d& u_t);
+  // Cases 1-5 from the u_dom, with case 5's sign and centring by the Options.
+  void CombineDirections(const Eigen::Vector3d& u_t, double security_distance_m, double radius_m,
+                         DirectionSolution* out) const;
   // u_dom of one subspace by the normal rule; false when G has no boundary.
   bool NearestBoundary(int subspace, const Eigen::Vector3d& reference, Eigen::Vector3d* u_dom);
   bool RefineCell(int subspace, const Eigen::Vector3d& v_c, const Eigen::Vector3d& reference,
@@ -208,6 +245,12 @@ class DirectionSolver {
   std::array<bool, 4> rasterised_ = {false, false, false, false};
   std::array<bool, 4> pruned_ = {false, false, false, false};
   std::array<std::vector<Eigen::Vector3d>, 4> hull_normals_;
+  // The points inside the security zone, per subspace and all together, their cones' union and
+  // their S1 hulls (Options::free_directions_from_close_points).
+  std::array<std::vector<int>, 4> close_members_;
+  std::vector<int> close_all_;
+  std::vector<uint64_t> close_bits_;
+  std::array<std::vector<Eigen::Vector3d>, 4> close_hulls_;
   // Scratch.
   std::vector<Eigen::Vector2d> chart_;
   std::vector<int> chart_order_;

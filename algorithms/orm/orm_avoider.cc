@@ -9,9 +9,17 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // The neighbour grid of the solver's covered-cone test takes the sector size: a sector's point
 // then lies in its sector's cell, and the 8 cells around hold the neighbouring sectors' points.
-orm::DirectionSolver::Options SolverOptions(double sector_size_rad) {
+orm::DirectionSolver::Options SolverOptions(const OrmAvoider::Parameters& parameters) {
   orm::DirectionSolver::Options options;
-  options.neighbour_cell_rad = sector_size_rad;
+  options.neighbour_cell_rad = parameters.sector_size_deg * kRadPerDeg;
+  options.only_points_nearer_than_target = parameters.all_points_constrain == 0.0;
+  options.free_directions_from_close_points = parameters.free_directions_from_close_points != 0.0;
+  options.level_subspaces = parameters.level_subspaces != 0.0;
+  options.case5_sign = parameters.case5_toward_target == 0.0 ? orm::Case5Sign::kSubspaceSum
+                       : parameters.case5_blocked_turns != 0.0
+                           ? orm::Case5Sign::kTargetUnlessBlocked
+                           : orm::Case5Sign::kTarget;
+  options.case5_centring = parameters.case5_centring;
   return options;
 }
 }  // namespace
@@ -29,7 +37,31 @@ ParameterTable OrmAvoider::Parameters::Describe() {
              "how much farther from the goal than the best new candidate the kept sub goal may "
              "be, in robot radii");
   table.Flag("subgoal_fit", &subgoal_fit,
-             "skip candidate sub goals closer than R to a sensed point (0: literal rule)");
+             "skip gap candidates closer than R to a sensed point (0: literal rule)");
+  table.Flag("subgoal_fit_edges", &subgoal_fit_edges,
+             "with subgoal_fit, skip edge candidates closer than R to a sensed point too");
+  table.Flag("edge_skips_holes", &edge_skips_holes,
+             "an empty sector with an occupied one beyond it (a dropped return) gives no edge "
+             "candidate (0: every empty neighbour is free space)");
+  table.Flag("all_points_constrain", &all_points_constrain,
+             "every sensed point constrains the motion (the thesis' literal rule; 0: only the "
+             "points no farther than the target plus R)");
+  table.Flag("free_directions_from_close_points", &free_directions_from_close_points,
+             "whether free directions exist (u_dom nearest the target) or not (nearest the "
+             "heading) is decided by the points inside the security zone R + Ds alone (0: by "
+             "every constraining point)");
+  table.Flag("level_subspaces", &level_subspaces,
+             "left/right and top/down of the target and the world's vertical, whatever the "
+             "heading (0: the thesis' eq. 3.4 with the robot's plane A)");
+  table.Flag("case5_toward_target", &case5_toward_target,
+             "case 5's line points toward the target (0: toward the sum of the four u_dom, the "
+             "2D ORM's bisector)");
+  table.Flag("case5_blocked_turns", &case5_blocked_turns,
+             "with case5_toward_target, a line whose sweep for Ds touches a sensed point turns "
+             "toward the sum of the four u_dom");
+  table.Real("case5_centring", &case5_centring, 0.0, 2.0,
+             "share of the four u_dom's sum across case 5's line added to it (0: the thesis' "
+             "line)");
   return table;
 }
 
@@ -40,8 +72,10 @@ OrmAvoider::OrmAvoider() : OrmAvoider(Parameters{}) {}
 OrmAvoider::OrmAvoider(const Parameters& parameters)
     : parameters_((parameters.Validate(), parameters)),
       sectors_(parameters.sector_size_deg * kRadPerDeg),
-      solver_(SolverOptions(parameters.sector_size_deg * kRadPerDeg)) {
+      solver_(SolverOptions(parameters)) {
   selector_.set_require_fit(parameters_.subgoal_fit != 0.0);
+  selector_.set_fit_edges(parameters_.subgoal_fit_edges != 0.0);
+  selector_.set_skip_holes(parameters_.edge_skips_holes != 0.0);
 }
 
 void OrmAvoider::DoReset() {
@@ -51,6 +85,7 @@ void OrmAvoider::DoReset() {
   previous_kind_ = orm::TargetKind::kEdgeCandidate;
   selection_ = orm::TargetSelection{};
   solution_ = orm::DirectionSolution{};
+  last_up_R_ = Eigen::Vector3d::UnitZ();
 }
 
 void OrmAvoider::DoStep(const AvoiderInput& input, AvoiderOutput* output) {
@@ -75,8 +110,9 @@ void OrmAvoider::DoStep(const AvoiderInput& input, AvoiderOutput* output) {
     previous_kind_ = selection_.kind;
   }
   // The solver's neighbour grid is the sector grid: each point's sector is its cell.
+  last_up_R_ = input.R_WR.transpose() * Eigen::Vector3d::UnitZ();
   solver_.Solve(sectors_.points(), selection_.target_R, radius_m, parameters_.security_distance,
-                &solution_, sectors_.occupied_sectors());
+                &solution_, sectors_.occupied_sectors(), last_up_R_);
   output->direction_R = solution_.direction_R;
   if (selection_.kind == orm::TargetKind::kNoneReachable) {
     output->status = AvoiderStatus::kNoReachableTarget;
@@ -93,6 +129,9 @@ void OrmAvoider::DoStep(const AvoiderInput& input, AvoiderOutput* output) {
   debug.push_back({"kept_previous", selection_.kept_previous ? 1.0 : 0.0});
   debug.push_back({"tunnel_checks", double(selection_.tunnel_checks)});
   debug.push_back({"free_directions", solution_.free_directions_exist ? 1.0 : 0.0});
+  debug.push_back({"close_points", double(solution_.close_points)});
+  debug.push_back({"beyond_target_points", double(solution_.beyond_target_points)});
+  debug.push_back({"case5_reversed", solution_.case5_reversed ? 1.0 : 0.0});
   static constexpr const char* kUdomNames[4][3] = {{"u_dom_TL_x", "u_dom_TL_y", "u_dom_TL_z"},
                                                    {"u_dom_TR_x", "u_dom_TR_y", "u_dom_TR_z"},
                                                    {"u_dom_DL_x", "u_dom_DL_y", "u_dom_DL_z"},

@@ -44,6 +44,19 @@ struct Offset {
 constexpr Offset kNeighbours[8] = {{-1, -1, false}, {-1, 0, false}, {-1, 1, false}, {0, -1, false},
                                    {0, 1, true},    {1, -1, true},  {1, 0, true},   {1, 1, true}};
 
+// Whether the empty sector (row, column), the neighbour of an occupied sector in direction
+// `offset`, has an occupied sector beyond it in the same direction on the data's grid: a hole in
+// a surface rather than free space.
+bool IsHole(const SectorMatrix& sectors, int row, int column, const Offset& offset) {
+  const int beyond_row = offset.di < 0   ? sectors.previous_row(row)
+                         : offset.di > 0 ? sectors.next_row(row)
+                                         : row;
+  const int beyond_column = offset.dj < 0   ? sectors.previous_column(column)
+                            : offset.dj > 0 ? sectors.next_column(column)
+                                            : column;
+  return beyond_column >= 0 && sectors.occupied(beyond_row, beyond_column);
+}
+
 }  // namespace
 
 const char* ToString(TargetKind kind) {
@@ -73,10 +86,9 @@ void SubgoalSelector::AddRaw(const Eigen::Vector3d& c, TargetKind kind,
 }
 
 bool SubgoalSelector::Fits(int k, double radius_m) const {
-  // Edge candidates are placed a diameter beside their edge point by construction (the thesis'
-  // rule); the rule concerns gap candidates, whose midpoint can lie on a surface seen at a
-  // grazing angle or in a corner.
-  if (sorted_kinds_[k] != TargetKind::kGapCandidate) return true;
+  // Gap candidates' midpoints can lie on a surface seen at a grazing angle or in a corner; edge
+  // candidates are placed a diameter beside their edge point, which the literal rule trusts.
+  if (!fit_edges_ && sorted_kinds_[k] != TargetKind::kGapCandidate) return true;
   return !tunnel_.HasPointWithin(sorted_candidates_[k], radius_m);
 }
 
@@ -167,6 +179,7 @@ void SubgoalSelector::GenerateRaw(const SectorMatrix& sectors, const Eigen::Vect
           }
           continue;
         }
+        if (skip_holes_ && IsHole(sectors, base[offset.di + 1] / columns, j2, offset)) continue;
         if (!have_u_p) {
           u_p = p.normalized();
           have_u_p = true;
@@ -307,7 +320,8 @@ void SubgoalSelector::Select(const SectorMatrix& sectors, const Eigen::Vector3d&
     const double previous_distance = (previous->target_R - goal_R).norm();
     const bool competitive =
         !found || previous_distance <= (out->target_R - goal_R).norm() + previous->margin_m;
-    const bool fits = !require_fit_ || previous->kind != TargetKind::kGapCandidate ||
+    const bool fits = !require_fit_ ||
+                      (!fit_edges_ && previous->kind != TargetKind::kGapCandidate) ||
                       !tunnel_.HasPointWithin(previous->target_R, radius_m);
     if (competitive && fits) {
       ++out->tunnel_checks;

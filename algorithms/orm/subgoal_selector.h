@@ -77,15 +77,25 @@ class SubgoalSelector {
   // the tried order, marked unreachable, and costs no tunnel check). Off: the literal rule.
   void set_require_fit(bool require_fit) { require_fit_ = require_fit; }
   bool require_fit() const { return require_fit_; }
+  // The fit rule for EDGE candidates too (off by default): an edge candidate lies a diameter
+  // beside its edge point, but behind a dropped return or beside a second obstacle that place can
+  // still hold a sensed point closer than R.
+  void set_fit_edges(bool fit_edges) { fit_edges_ = fit_edges; }
+  // A one-sector hole is no edge (off by default): an empty neighbour with an occupied sector
+  // beyond it, in the same direction on the data's grid, is a dropped return in a surface, not
+  // the free space an edge is seen against, so it gives no edge candidate.
+  void set_skip_holes(bool skip_holes) { skip_holes_ = skip_holes; }
   // Candidates generated before merging (last GenerateCandidates()).
   int raw_candidate_count() const { return raw_count_; }
 
  private:
   TunnelChecker tunnel_;
   bool require_fit_ = true;
+  bool fit_edges_ = false;
+  bool skip_holes_ = false;
   void AddRaw(const Eigen::Vector3d& c, TargetKind kind, const Eigen::Vector3d& goal_R);
-  // The fit rule for the merged candidate k: false for a gap candidate with a sensed point
-  // closer than R; true for every edge candidate.
+  // The fit rule for the merged candidate k: false for a gap candidate (and, with fit_edges_, an
+  // edge candidate) with a sensed point closer than R.
   bool Fits(int k, double radius_m) const;
   // Step 1 without merging: raw candidates and their tried order; resets the merge.
   void GenerateRaw(const SectorMatrix& sectors, const Eigen::Vector3d& goal_R, double radius_m);

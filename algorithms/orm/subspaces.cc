@@ -33,4 +33,17 @@ SubspacePlanes SubspacePlanes::FromTarget(const Eigen::Vector3d& u_t) {
   return planes;
 }
 
+SubspacePlanes SubspacePlanes::FromTargetAndVertical(const Eigen::Vector3d& u_t,
+                                                     const Eigen::Vector3d& up) {
+  const Eigen::Vector3d n_B = up.cross(u_t);
+  const double b_norm = n_B.norm();
+  if (!(b_norm > kDegenerateNorm)) return FromTarget(u_t);
+  SubspacePlanes planes;
+  planes.n_B = n_B / b_norm;
+  planes.n_A = planes.n_B;
+  // u_t and n_B are perpendicular unit vectors: their cross product is unit.
+  planes.n_C = u_t.cross(planes.n_B);
+  return planes;
+}
+
 }  // namespace oabench::orm

@@ -34,6 +34,15 @@ struct SubspacePlanes {
 
   // `u_t` must be unit.
   static SubspacePlanes FromTarget(const Eigen::Vector3d& u_t);
+  // The same split without the robot's heading (docs/orm3d-method.md section 3, "Level
+  // subspaces"): Left and Right of the target's vertical plane alone (nA = nB = up x u_t) and Top
+  // and Down of the plane through u_t and that plane's normal (nC = u_t x nB). `up` is the world's
+  // vertical in the robot frame (unit). The thesis' plane A is the robot's own x-z plane, so its
+  // Left (A+ and B+) is a wedge that turns with the robot: a robot turning on the spot then sees
+  // its subspaces, and so its answer, change under it. Where up and u_t are parallel (the target
+  // straight above or below) this falls back to FromTarget(u_t).
+  static SubspacePlanes FromTargetAndVertical(const Eigen::Vector3d& u_t,
+                                              const Eigen::Vector3d& up);
 
   // Thesis eq. 3.4: Left when u.nA >= 0 and u.nB >= 0, else Right; Top when u.nC >= 0.
   bool IsLeft(const Eigen::Vector3d& u) const { return u.dot(n_A) >= 0.0 && u.dot(n_B) >= 0.0; }

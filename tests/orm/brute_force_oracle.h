@@ -211,8 +211,9 @@ class BruteForceOracle {
       if (arg >= 0) out.u_dom[g] = dirs_[arg];
       out.best_objective[g] = best_abs;
     }
-    out.direction_R =
-        CombineSubspaceDirections(out.target_in_subspace_set, out.u_dom, u_t, &out.case_number);
+    // Case 5's sign as DirectionSolver's default (Case5Sign::kTarget).
+    out.direction_R = CombineSubspaceDirections(out.target_in_subspace_set, out.u_dom, u_t, u_t,
+                                                &out.case_number);
     return out;
   }
 

@@ -152,8 +152,9 @@ TEST(DirectionDegenerate, OppositeVectorsHaveADocumentedMean) {
   // Case 3 with opposite u_dom.
   std::array<Eigen::Vector3d, 4> u_dom = {a, a, -a, a};
   int case_number = 0;
-  const Eigen::Vector3d u = CombineSubspaceDirections({true, false, true, false}, u_dom,
-                                                      Eigen::Vector3d::UnitX(), &case_number);
+  const Eigen::Vector3d u =
+      CombineSubspaceDirections({true, false, true, false}, u_dom, Eigen::Vector3d::UnitX(),
+                                Eigen::Vector3d::UnitX(), &case_number);
   EXPECT_EQ(case_number, 3);
   EXPECT_TRUE(u.isApprox(Eigen::Vector3d::UnitX()));
 }
@@ -170,7 +171,7 @@ TEST(DirectionDegenerate, Case5WithVanishingCrossProducts) {
     u_dom[kDR] = unit(std::cos(0.5), -std::sin(0.5), 0);
     u_dom[kTR] = unit(std::cos(0.3), -std::sin(0.3), 0);
     u_dom[kDL] = unit(std::cos(0.3), std::sin(0.3), 0);
-    const Eigen::Vector3d u = CombineSubspaceDirections(all, u_dom, u_t, &case_number);
+    const Eigen::Vector3d u = CombineSubspaceDirections(all, u_dom, u_t, u_t, &case_number);
     EXPECT_EQ(case_number, 5);
     EXPECT_TRUE(u.isApprox(Eigen::Vector3d::UnitX(), 1e-12));
   }
@@ -180,7 +181,7 @@ TEST(DirectionDegenerate, Case5WithVanishingCrossProducts) {
     u_dom[kTL] = u_dom[kDR] = unit(1, 0.2, 0.3);
     u_dom[kTR] = unit(1, -0.4, 0.4);
     u_dom[kDL] = unit(1, 0.4, -0.4);
-    const Eigen::Vector3d u = CombineSubspaceDirections(all, u_dom, u_t, &case_number);
+    const Eigen::Vector3d u = CombineSubspaceDirections(all, u_dom, u_t, u_t, &case_number);
     ExpectUnitFinite(u);
     const Eigen::Vector3d n_f =
         u_dom[kTR].cross(u_dom[kDL]).cross((u_dom[kTR] + u_dom[kDL]).normalized()).normalized();
@@ -192,7 +193,7 @@ TEST(DirectionDegenerate, Case5WithVanishingCrossProducts) {
     std::array<Eigen::Vector3d, 4> u_dom;
     u_dom[kTL] = u_dom[kDR] = unit(1, 0.2, 0);
     u_dom[kTR] = u_dom[kDL] = unit(1, -0.2, 0);
-    const Eigen::Vector3d u = CombineSubspaceDirections(all, u_dom, u_t, &case_number);
+    const Eigen::Vector3d u = CombineSubspaceDirections(all, u_dom, u_t, u_t, &case_number);
     EXPECT_TRUE(u.isApprox(Eigen::Vector3d::UnitX(), 1e-12));
   }
   // All opposite pairs (the tube's shape): means fall back to the target side.
@@ -202,12 +203,12 @@ TEST(DirectionDegenerate, Case5WithVanishingCrossProducts) {
     u_dom[kDR] = unit(0, 1, 1);
     u_dom[kTR] = unit(0, 1, -1);
     u_dom[kDL] = unit(0, -1, 1);
-    const Eigen::Vector3d u = CombineSubspaceDirections(all, u_dom, u_t, &case_number);
+    const Eigen::Vector3d u = CombineSubspaceDirections(all, u_dom, u_t, u_t, &case_number);
     EXPECT_TRUE(u.isApprox(Eigen::Vector3d::UnitX(), 1e-12));
   }
 }
 
-TEST(DirectionDegenerate, Case5LinePointsIntoTheTargetHemisphere) {
+TEST(DirectionDegenerate, Case5LinePointsTowardTheGivenSide) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> normal;
   auto random_unit = [&] {
@@ -219,7 +220,7 @@ TEST(DirectionDegenerate, Case5LinePointsIntoTheTargetHemisphere) {
     const Eigen::Vector3d u_t = random_unit();
     int case_number = 0;
     const Eigen::Vector3d u =
-        CombineSubspaceDirections({true, true, true, true}, u_dom, u_t, &case_number);
+        CombineSubspaceDirections({true, true, true, true}, u_dom, u_t, u_t, &case_number);
     ExpectUnitFinite(u);
     const Eigen::Vector3d m_e = (u_dom[kTL] + u_dom[kDR]).normalized();
     const Eigen::Vector3d m_f = (u_dom[kTR] + u_dom[kDL]).normalized();

@@ -38,8 +38,12 @@ TEST(OrmAvoider, IsRegisteredWithItsParameters) {
   EXPECT_THROW(CreateAvoider("orm", {{"no_such_key", "1"}}), InputError);
   std::set<std::string> names;
   for (const ParameterSpec& spec : DefaultParameterSpecs<OrmAvoider>()) names.insert(spec.name);
-  EXPECT_EQ(names, (std::set<std::string>{"sector_size_deg", "security_distance", "keep_subgoal",
-                                          "subgoal_margin_radii", "subgoal_fit"}));
+  EXPECT_EQ(names, (std::set<std::string>{
+                       "sector_size_deg", "security_distance", "keep_subgoal",
+                       "subgoal_margin_radii", "subgoal_fit", "subgoal_fit_edges",
+                       "edge_skips_holes", "all_points_constrain",
+                       "free_directions_from_close_points", "level_subspaces",
+                       "case5_toward_target", "case5_blocked_turns", "case5_centring"}));
 }
 
 TEST(OrmAvoider, FreeSpaceHeadsForTheGoalAndFillsTheDebugRecord) {
