@@ -6,13 +6,11 @@
 # floor and ceiling; the walls keep the robot from going around the clutter), and a dozen
 # spheres, boxes and cylinders placed by hand between start and goal, the straight line
 # blocked, gaps of 0.7-1.2 m between them.
-# Known result (see results/thesis): the ORM collides with the first sphere here. Why: the side
-# and end walls close the workspace, so every direction lies in some point's S1 set, SD is empty at
-# every step, and eq. 3.19 references each u_dom to the current heading. The sphere straddles all
-# four subspaces ahead, their u_dom sit around its silhouette, and case 5 combines them into a
-# direction at the sphere: the heading never turns away. Without the four walls (only floor and
-# ceiling, as the thesis names) SD is not empty, u_dom is referenced to the target and the ORM
-# succeeds, but goes around the clutter (|y| ~ 3 m, 10.5 m of path) instead of between it.
+# Tried (the ORM, surface d_obs): this scene, 97 s at 0.077 m/s (the ORM goes between the
+# obstacles, as the thesis describes, but passes them 3 to 10 cm off, where the motion law's
+# slow-down caps its speed); every obstacle 15% and 30% smaller: 78 s and 67 s; only the floor
+# and ceiling, as the thesis names them: 116 s; d_obs from the centre: a timeout. The thesis
+# took 33 s at 0.162 m/s (a 5.3 m path), so its clutter left wider ways than this guess.
 name: sim4_cluttered_floor_ceiling
 robot: { radius: 0.3, max_speed: 0.3, max_turn_rate: 0.7 }
 control: { period: 0.25, security_distance: 0.6 }

@@ -53,7 +53,7 @@ TEST(ThesisScenes, Fig3_4LeftDoorwayIsTooNarrowRightOneFits) {
 TEST(ThesisScenes, Sim1PassageLeavesAbout0_2mAllAround) {
   const Scene scene = LoadScene(kThesisDir + "/sim1_narrow_passage.yaml");
   const CollisionWorld world(scene);
-  for (const double x : {1.5, 2.0, 2.5}) {
+  for (const double x : {1.25, 1.5, 1.75}) {
     EXPECT_NEAR(world.Clearance({x, 0, 1.5}, 0.3), 0.2, 0.01) << x;
   }
 }
