@@ -84,12 +84,14 @@ TEST(SubgoalSelectorTest, Thesis_Fig3_4_WallWithTwoDoorwaysChoosesTheDoorwayTheR
 // Thesis fig. 3.7: a U-shaped obstacle opening toward the robot, the goal behind it. The goal's
 // tunnel is blocked by the bottom of the U (fig. 3.7 (c)); the selected sub goal lies outside
 // the U (fig. 3.7 (d)), so the robot does not enter the trap.
+const std::vector<Box> kFig3_7U = {
+    Box{{3.05, 0.0, 0.0}, {0.05, 1.6, 3.0}},    // bottom of the U, across the goal direction
+    Box{{2.25, 1.55, 0.0}, {0.75, 0.05, 3.0}},  // left arm
+    Box{{2.25, -1.55, 0.0}, {0.75, 0.05, 3.0}}  // right arm
+};
+
 TEST(SubgoalSelectorTest, Thesis_Fig3_7_UShapeGoalBlockedSubgoalOutsideTheU) {
-  const std::vector<Box> u = {
-      Box{{3.05, 0.0, 0.0}, {0.05, 1.6, 3.0}},    // bottom of the U, across the goal direction
-      Box{{2.25, 1.55, 0.0}, {0.75, 0.05, 3.0}},  // left arm
-      Box{{2.25, -1.55, 0.0}, {0.75, 0.05, 3.0}}  // right arm
-  };
+  const std::vector<Box>& u = kFig3_7U;
   Scene s;
   const Eigen::Vector3d goal(6.0, -0.5, 0.0);
   s.Run(u, goal);
@@ -109,6 +111,28 @@ TEST(SubgoalSelectorTest, Thesis_Fig3_7_UShapeGoalBlockedSubgoalOutsideTheU) {
       EXPECT_FALSE(s.selector.candidate_reachable(k)) << s.selector.candidates()[k].transpose();
     }
   }
+}
+
+// The same U with the avoider's edge rules (edge candidates must fit, holes give no edge). The
+// literal winner above lies 1 cm from the U's bottom wall, just over its rim: a place the robot
+// does not fit (a sensed point 0.25 m < R away). The fit rule skips it for one at the U's open
+// top, where the robot fits and its body reaches above the rim, not one deep in the hollow.
+TEST(SubgoalSelectorTest, Thesis_Fig3_7_UShapeSubgoalAtTheOpenTopWhereTheRobotFits) {
+  Scene literal;
+  literal.Run(kFig3_7U, Eigen::Vector3d(6.0, -0.5, 0.0));
+  Scene s;
+  s.selector.set_fit_edges(true);
+  s.selector.set_skip_holes(true);
+  s.Run(kFig3_7U, Eigen::Vector3d(6.0, -0.5, 0.0));
+  ASSERT_EQ(s.selection.kind, TargetKind::kEdgeCandidate);
+  TunnelChecker checker;
+  checker.Prepare(s.points, kR);
+  EXPECT_TRUE(checker.HasPointWithin(literal.selection.target_R, kR));
+  const Eigen::Vector3d& t = s.selection.target_R;
+  EXPECT_FALSE(checker.HasPointWithin(t, kR)) << t.transpose();
+  EXPECT_TRUE(checker.IsReachable(t));
+  constexpr double kRimHeight_m = 3.0;
+  EXPECT_GT(t.z() + kR, kRimHeight_m) << t.transpose();
 }
 
 // Edge candidates (spec section 2, thesis fig. 3.5 (e)-(f), p3): beside each edge of a wall seen
