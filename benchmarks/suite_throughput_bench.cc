@@ -47,7 +47,7 @@ Suite MixedSuite() {
   for (const char* type : {"orm", "potential_field", "straight"}) {
     suite.avoiders.push_back(SuiteAvoider{type, type, {}});
   }
-  SensorVariant variant;
+  SuiteVariant variant;
   variant.name = "coarse";
   variant.resolution_deg = 6.0;
   suite.variants.push_back(variant);
@@ -68,7 +68,7 @@ Suite OrmFullSensorSuite() {
   }
   AddScenes(sources, &suite);
   suite.avoiders.push_back(SuiteAvoider{"orm", "orm", {}});
-  SensorVariant variant;
+  SuiteVariant variant;
   variant.name = "full";
   variant.resolution_deg = 3.0;  // the thesis' grid, the scenes' default
   suite.variants.push_back(variant);

@@ -16,7 +16,7 @@ namespace {
 constexpr const char* kRunHelp =
     R"(usage: oabench run SUITE [--out DIR] [--jobs N] [--shard I/N] [--resume]
 
-Runs an experiment suite (YAML; see experiments/suites/README.md): every scene x sensor variant x
+Runs an experiment suite (YAML; see experiments/suites/README.md): every scene x variant x
 avoider x repetition, each episode seeded from the suite seed and its key, so results are the
 same for any --jobs. Each finished episode is appended to DIR/episodes.csv at once; at the end
 the file is in the canonical episode order, and DIR/summary.md, summary.csv, summary.tex and

@@ -339,11 +339,32 @@ SuiteAvoider ParseAvoider(const YamlReader& reader, const YAML::Node& node,
   return avoider;
 }
 
-SensorVariant ParseVariant(const YamlReader& reader, const YAML::Node& node,
-                           const std::string& key) {
-  const Fields fields(reader, node, key,
-                      {"name", "noise_stddev", "dropout", "resolution_deg", "range"});
-  SensorVariant variant;
+MotionLawKind ParseMotionLaw(const YamlReader& reader, const YAML::Node& node,
+                             const std::string& key) {
+  try {
+    return ParseMotionLawKind(node.IsScalar() ? node.Scalar() : "");
+  } catch (const InputError&) {
+    reader.Fail(
+        node, key,
+        "expected " + std::string(MotionLawNames()) + ", got " + YamlReader::Describe(node));
+  }
+}
+
+ObstacleDistanceFrom ParseDObs(const YamlReader& reader, const YAML::Node& node,
+                               const std::string& key) {
+  try {
+    return ParseObstacleDistanceFrom(node.IsScalar() ? node.Scalar() : "");
+  } catch (const InputError&) {
+    reader.Fail(node, key, "expected 'surface' or 'centre', got " + YamlReader::Describe(node));
+  }
+}
+
+SuiteVariant ParseVariant(const YamlReader& reader, const YAML::Node& node,
+                          const std::string& key) {
+  const Fields fields(
+      reader, node, key,
+      {"name", "noise_stddev", "dropout", "resolution_deg", "range", "motion_law", "d_obs"});
+  SuiteVariant variant;
   const YAML::Node& name = fields.Required("name");
   variant.name = reader.Text(name, fields.Child("name"));
   if (!IsPlainId(variant.name)) {
@@ -365,6 +386,12 @@ SensorVariant ParseVariant(const YamlReader& reader, const YAML::Node& node,
   }
   if (const YAML::Node* n = fields.Find("range")) {
     variant.range_m = reader.InRange(*n, fields.Child("range"), SensorSpecRanges::kRange);
+  }
+  if (const YAML::Node* n = fields.Find("motion_law")) {
+    variant.motion_law = ParseMotionLaw(reader, *n, fields.Child("motion_law"));
+  }
+  if (const YAML::Node* n = fields.Find("d_obs")) {
+    variant.d_obs_from = ParseDObs(reader, *n, fields.Child("d_obs"));
   }
   return variant;
 }
@@ -425,7 +452,7 @@ Suite Parse(const YamlReader& reader, const YAML::Node& root) {
     std::set<std::string> names;
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string key = "sensor_variants[" + std::to_string(i) + "]";
-      SensorVariant variant = ParseVariant(reader, list[i], key);
+      SuiteVariant variant = ParseVariant(reader, list[i], key);
       if (!names.insert(variant.name).second) {
         reader.Fail(list[i], key + ".name",
                     "expected a unique name, got '" + variant.name + "' twice");
@@ -434,7 +461,7 @@ Suite Parse(const YamlReader& reader, const YAML::Node& root) {
     }
     (void)n;
   } else {
-    suite.variants.push_back(SensorVariant{"default", {}, {}, {}, {}});
+    suite.variants.push_back(SuiteVariant{"default", {}, {}, {}, {}, {}, {}});
   }
   if (const YAML::Node* n = fields.Find("time_limit")) {
     suite.time_limit_s = reader.InRange(*n, "time_limit", kTimeLimitRange_s);
@@ -448,21 +475,9 @@ Suite Parse(const YamlReader& reader, const YAML::Node& root) {
     suite.time_limit_min_s = reader.InRange(*n, "time_limit_min", kTimeLimitMinRange_s);
   }
   if (const YAML::Node* n = fields.Find("motion_law")) {
-    try {
-      suite.motion_law = ParseMotionLawKind(n->IsScalar() ? n->Scalar() : "");
-    } catch (const InputError&) {
-      reader.Fail(*n, "motion_law",
-                  "expected " + std::string(MotionLawNames()) + ", got " +
-                      YamlReader::Describe(*n));
-    }
+    suite.motion_law = ParseMotionLaw(reader, *n, "motion_law");
   }
-  if (const YAML::Node* n = fields.Find("d_obs")) {
-    try {
-      suite.d_obs_from = ParseObstacleDistanceFrom(n->IsScalar() ? n->Scalar() : "");
-    } catch (const InputError&) {
-      reader.Fail(*n, "d_obs", "expected 'surface' or 'centre', got " + YamlReader::Describe(*n));
-    }
-  }
+  if (const YAML::Node* n = fields.Find("d_obs")) suite.d_obs_from = ParseDObs(reader, *n, "d_obs");
   if (const YAML::Node* n = fields.Find("output")) suite.output_dir = reader.Text(*n, "output");
   if (const YAML::Node* n = fields.Find("traces")) suite.keep_traces = reader.Boolean(*n, "traces");
   const double episodes = static_cast<double>(suite.scenes.size()) * suite.avoiders.size() *
@@ -571,10 +586,15 @@ std::string SuiteDigest(const Suite& suite) {
     text +=
         "avoider " + avoider.id + "|" + avoider.type + "|" + Assignments(avoider.parameters) + "\n";
   }
-  for (const SensorVariant& variant : suite.variants) {
-    text += "variant " + variant.name + "|" + Exact(variant.noise_stddev_m) + "|" +
-            Exact(variant.dropout_probability) + "|" + Exact(variant.resolution_deg) + "|" +
-            Exact(variant.range_m) + "\n";
+  for (const SuiteVariant& variant : suite.variants) {
+    // The law and d_obs only when set, as the suite's d_obs above: a suite that sets neither
+    // keeps the digest it had before variants could.
+    text +=
+        "variant " + variant.name + "|" + Exact(variant.noise_stddev_m) + "|" +
+        Exact(variant.dropout_probability) + "|" + Exact(variant.resolution_deg) + "|" +
+        Exact(variant.range_m) +
+        (variant.motion_law ? "|motion_law " + std::string(ToString(*variant.motion_law)) : "") +
+        (variant.d_obs_from ? "|d_obs " + std::string(ToString(*variant.d_obs_from)) : "") + "\n";
   }
   char digest[17];
   std::snprintf(digest, sizeof(digest), "%016llx",
@@ -601,6 +621,14 @@ std::optional<double> EpisodeTimeLimit(const Suite& suite, const SuiteScene& sce
   if (suite.time_limit_s) return suite.time_limit_s;
   if (suite.time_limit_factor && have_reference) return from_factor(*suite.time_limit_factor);
   return std::nullopt;
+}
+
+std::optional<MotionLawKind> MotionLawOverride(const Suite& suite, const SuiteVariant& variant) {
+  return variant.motion_law ? variant.motion_law : suite.motion_law;
+}
+
+std::optional<ObstacleDistanceFrom> DObsOverride(const Suite& suite, const SuiteVariant& variant) {
+  return variant.d_obs_from ? variant.d_obs_from : suite.d_obs_from;
 }
 
 std::string SuiteOutputDir(const Suite& suite, const std::string& override_dir) {

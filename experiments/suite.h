@@ -37,14 +37,18 @@ struct SuiteAvoider {
   ParameterAssignments parameters;
 };
 
-// A named sensor variant overriding the scene's sensor noise and dropout (and, to trade
-// fidelity for speed in large suites, its grid resolution and range).
-struct SensorVariant {
+// A named variant of every scene (a suite's `sensor_variants` entry): it overrides the scene's
+// sensor noise and dropout (and, to trade fidelity for speed in large suites, its grid resolution
+// and range), and may run the robot under another motion law or d_obs, so that one suite compares
+// laws row by row.
+struct SuiteVariant {
   std::string name;
   std::optional<double> noise_stddev_m;
   std::optional<double> dropout_probability;
   std::optional<double> resolution_deg;
   std::optional<double> range_m;
+  std::optional<MotionLawKind> motion_law;         // over the suite's and the scene's
+  std::optional<ObstacleDistanceFrom> d_obs_from;  // over the suite's and the scene's
 };
 
 // An experiment suite, as experiments/suites/README.md documents its YAML.
@@ -55,14 +59,14 @@ struct Suite {
   std::vector<SuiteScene> scenes;
   std::vector<SuiteAvoider> avoiders;
   int repetitions = 1;
-  std::vector<SensorVariant> variants;  // never empty: {"default"} when the file names none
+  std::vector<SuiteVariant> variants;   // never empty: {"default"} when the file names none
   std::optional<double> time_limit_s;   // overrides every scene's time_limit
   // time limit = max(time_limit_min_s, k x reference path length / robot.max_speed) when the
   // scene's reference path is solved (an entry's own time_limit or factor comes first).
   std::optional<double> time_limit_factor;
   double time_limit_min_s = 0.0;  // floor of a factor-based limit
-  std::optional<MotionLawKind> motion_law;           // overrides every scene's control.motion_law
-  std::optional<ObstacleDistanceFrom> d_obs_from;   // overrides every scene's control.d_obs
+  std::optional<MotionLawKind> motion_law;         // overrides every scene's control.motion_law
+  std::optional<ObstacleDistanceFrom> d_obs_from;  // overrides every scene's control.d_obs
   std::string output_dir;   // "" -> results/<name>
   bool keep_traces = true;  // write DIR/traces/<key>.csv per episode
 };
@@ -88,10 +92,11 @@ struct SuiteEpisode {
 std::vector<SuiteEpisode> ExpandSuite(const Suite& suite);
 
 // A fingerprint of everything in the suite that decides its episodes' rows: the seed, the
-// repetitions, the time-limit rules, the motion law, every scene entry (a scene file's bytes
-// included), every avoider with its parameters and every sensor variant; not its name, output
-// folder, traces flag or published figures. 16 hex digits (FNV-1a 64). `oabench run --resume` and
-// `oabench merge` refuse to join rows of suites whose fingerprints differ.
+// repetitions, the time-limit rules, the motion law and d_obs, every scene entry (a scene file's
+// bytes included), every avoider with its parameters and every variant (its motion law and d_obs
+// included); not its name, output folder, traces flag or published figures. 16 hex digits
+// (FNV-1a 64). `oabench run --resume` and `oabench merge` refuse to join rows of suites whose
+// fingerprints differ.
 std::string SuiteDigest(const Suite& suite);
 
 // The episode's seed from the suite seed and the episode key (a stable 64-bit hash: FNV-1a of
@@ -108,6 +113,12 @@ std::uint64_t EpisodeSeed(std::uint64_t suite_seed, std::string_view key);
 // cuts long paths short and lets hopeless runs on short ones go on for long.
 std::optional<double> EpisodeTimeLimit(const Suite& suite, const SuiteScene& scene,
                                        std::optional<double> reference_time_s);
+
+// What an episode of `variant` overrides of its scene's control.motion_law and control.d_obs:
+// the variant's setting, else the suite's; nullopt keeps the scene's. The runner passes it to
+// the episode and writes the law it gives into episodes.csv, so the two cannot disagree.
+std::optional<MotionLawKind> MotionLawOverride(const Suite& suite, const SuiteVariant& variant);
+std::optional<ObstacleDistanceFrom> DObsOverride(const Suite& suite, const SuiteVariant& variant);
 
 // The output folder: the override, else the suite's `output`, else results/<name>.
 std::string SuiteOutputDir(const Suite& suite, const std::string& override_dir);

@@ -57,8 +57,9 @@ std::string SafeFileName(const std::string& key, const char* extension) {
 
 std::string TraceFileName(const std::string& key) { return SafeFileName(key, ".csv"); }
 
-// The scene with the sensor settings a suite's variant overrides.
-Scene WithSensorVariant(const Scene& scene, const SensorVariant& variant) {
+// The scene with the sensor settings a suite's variant overrides (its motion law and d_obs go to
+// the episode's options: MotionLawOverride, DObsOverride).
+Scene WithSensorVariant(const Scene& scene, const SuiteVariant& variant) {
   Scene out = scene;
   if (variant.noise_stddev_m) out.sensor.noise_stddev_m = *variant.noise_stddev_m;
   if (variant.dropout_probability) out.sensor.dropout_probability = *variant.dropout_probability;
@@ -87,8 +88,11 @@ CsvRow IdentityRow(const Suite& suite, const SuiteEpisode& episode, const Scene*
   set("repetition", std::to_string(episode.repetition));
   set("seed", std::to_string(episode.seed));
   if (scene != nullptr) {
-    set("motion_law", std::string(ToString(suite.motion_law.value_or(scene->motion.kind))));
-    set("d_obs", std::string(ToString(suite.d_obs_from.value_or(scene->motion.d_obs_from))));
+    const SuiteVariant& variant = suite.variants[episode.variant];
+    set("motion_law",
+        std::string(ToString(MotionLawOverride(suite, variant).value_or(scene->motion.kind))));
+    set("d_obs",
+        std::string(ToString(DObsOverride(suite, variant).value_or(scene->motion.d_obs_from))));
   }
   return row;
 }
@@ -227,8 +231,8 @@ class SharedRun {
         std::unique_ptr<Avoider> avoider = factory_(suite_.avoiders[episode.avoider]);
         EpisodeOptions options;
         options.seed = episode.seed;
-        options.motion_law = suite_.motion_law;
-        options.d_obs_from = suite_.d_obs_from;
+        options.motion_law = MotionLawOverride(suite_, suite_.variants[episode.variant]);
+        options.d_obs_from = DObsOverride(suite_, suite_.variants[episode.variant]);
         std::optional<double> reference_time_s;
         if (reference.path.solved && reference.context.reference_length_m &&
             scene.motion.max_speed_mps > 0.0) {

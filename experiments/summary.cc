@@ -288,7 +288,7 @@ void WriteSummaryMarkdown(const SummaryInputs& inputs, std::ostream& out) {
          "episodes of the share of steps that head into an obstacle). The avoider's compute "
          "time per step, a wall-clock measurement, is in timings/summary.csv.\n\n";
   const bool variant = groups.empty() ? false : ShowVariant(groups);
-  out << "| family | avoider |" << (variant ? " sensor |" : "")
+  out << "| family | avoider |" << (variant ? " variant |" : "")
       << " episodes | success [95% CI] | collision | timeout | error | path ratio [IQR] | "
          "time to goal s | speed m/s | oscillation /m (median, mean) | max goal dev deg | "
          "toward obstacle |\n|---|---|"
@@ -321,7 +321,7 @@ void WriteSummaryMarkdown(const SummaryInputs& inputs, std::ostream& out) {
     out << "\n## Published figures beside ours\n\n"
            "Time and mean speed (mean over repetitions) of each episode of the scenes with "
            "published figures.\n\n| scene | source | avoider |"
-        << (variant ? " sensor |" : "")
+        << (variant ? " variant |" : "")
         << " published time s | our time s | published speed m/s | our speed m/s | outcome |\n"
            "|---|---|---|"
         << (variant ? "---|" : "") << "---|---|---|---|---|\n";
@@ -336,7 +336,7 @@ void WriteSummaryMarkdown(const SummaryInputs& inputs, std::ostream& out) {
 
 void WriteSummaryTerminal(const SummaryInputs& inputs, const std::string& full_table,
                           std::ostream& out) {
-  constexpr std::size_t kName = 20;  // avoider ids and sensor variants are cut to this
+  constexpr std::size_t kName = 20;  // avoider ids and variant names are cut to this
   const std::vector<CsvRow>& rows = *inputs.rows;
   const std::vector<GroupSummary> groups = SummarizeEpisodes(rows);
   const bool variant = groups.empty() ? false : ShowVariant(groups);
@@ -351,7 +351,7 @@ void WriteSummaryTerminal(const SummaryInputs& inputs, const std::string& full_t
   out << "n: solvable episodes. success: rate [95% Wilson interval]. Over the successes, medians:"
          " time to goal s,\npath ratio [IQR]. oscillation: heading reversals per metre, "
          "median.\n\n";
-  std::vector<std::vector<std::string>> table = {{"avoider", "sensor", "n", "success [95% CI]",
+  std::vector<std::vector<std::string>> table = {{"avoider", "variant", "n", "success [95% CI]",
                                                   "collision", "time s", "path ratio [IQR]",
                                                   "oscillation /m"}};
   for (const GroupSummary& g : groups) {
@@ -476,7 +476,7 @@ void WriteSummaryTex(const SummaryInputs& inputs, std::ostream& out) {
          "over every solvable episode. n: solvable episodes (unsolvable scenes are listed in "
          "summary.md).\n"
       << "\\begin{tabular}{lllrlrrlr}\n\\hline\n"
-      << "family & avoider & sensor & $n$ & success [95\\% CI] & coll. & t/o & path ratio & "
+      << "family & avoider & variant & $n$ & success [95\\% CI] & coll. & t/o & path ratio & "
          "osc./m \\\\\n\\hline\n";
   const auto pct = [](const std::string& text) {
     std::string out;

@@ -22,7 +22,7 @@ Interval WilsonInterval(std::size_t successes, std::size_t trials, double z = 1.
 // R and numpy); empty for no values.
 std::optional<double> Quantile(std::vector<double> values, double q);
 
-// The summary of one (scene family, avoider id, sensor variant) group. Rates are over the
+// The summary of one (scene family, avoider id, variant) group. Rates are over the
 // solvable episodes: an episode whose scene has no reference path is counted apart.
 struct GroupSummary {
   std::string family;

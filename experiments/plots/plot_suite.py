@@ -10,8 +10,8 @@ geometry DIR/scenes/*.json (both when the suite kept traces) and writes DIR/plot
                             the robots passed through)
   velocity_<scene>.png      v and w over time per avoider (as the thesis' figures 4.1-4.4)
   success_rates.png         success rate per scene family and avoider, with 95% Wilson intervals,
-                            one panel per sensor variant
-Trajectories and velocities: only the first repetition of the first sensor variant of each
+                            one panel per variant (sensor and motion law)
+Trajectories and velocities: only the first repetition of the first variant of each
 (scene, avoider), and the first N scenes (--max-scenes, default 12).
 """
 
@@ -144,7 +144,7 @@ def plot_scene(directory, out, scene, entries):
 
 
 def plot_success_rates(summary, out):
-    """One panel per sensor variant, one bar per (family, avoider)."""
+    """One panel per variant, one bar per (family, avoider)."""
     families, avoiders, variants = [], [], []
     for row in summary:
         for values, key in ((families, "family"), (avoiders, "avoider"), (variants, "variant")):
@@ -172,7 +172,7 @@ def plot_success_rates(summary, out):
             ax.bar(xs, rates, width, yerr=[low, high], capsize=3, label=avoider)
         ax.set_ylim(0, 1.05)
         ax.set_ylabel("success rate (95% Wilson interval)")
-        ax.set_title("success per scene family (sensor: %s)" % variant)
+        ax.set_title("success per scene family (variant: %s)" % variant)
         ax.legend(fontsize="small")
         ax.grid(True, axis="y", alpha=0.3)
     axes[-1, 0].set_xticks(range(len(families)))

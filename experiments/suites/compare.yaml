@@ -1,7 +1,11 @@
 # The comparison suite: every avoider on 78 generated scenes (6 families x 13 seeds, sized down so
-# that a reference path is 1.5 to 7 m) and 12 BARN worlds, with a clean and a noisy sensor on a
-# 6 deg grid (1830 rays instead of the thesis' 7320, for speed): 90 scenes x 2 sensors x
-# 6 avoiders = 1080 episodes. `oabench run experiments/suites/compare.yaml --jobs 2`.
+# that a reference path is 1.5 to 7 m) and 12 BARN worlds, on the thesis' 3 deg sensor grid (7320
+# rays: the ORM's sub goal selection needs that density) under three variants: clean, noisy, and
+# clean under the non-holonomic `heading` motion law instead of the thesis' (so that the price of
+# non-holonomy is a row of the summary): 90 scenes x 3 variants x 6 avoiders = 1620 episodes.
+# `oabench run experiments/suites/compare.yaml --jobs 2` took 22 min on the 2-core machine while
+# another build shared it (26 min of CPU: some 13 min on two free cores); the bent tubes, whose
+# mesh every ray is cast against, take nearly half of it.
 # Time limits fit each scene: 4 x its reference time (reference path length / max speed, the
 # fastest the robot could go), at least 30 s. Successful runs in this suite take about 2 (median)
 # and up to 4 reference times; the bent tube's, whose walls keep the robot inside the security
@@ -28,5 +32,6 @@ avoiders:
   - mrpt_vff
   - straight
 sensor_variants:
-  - {name: clean, resolution_deg: 6}
-  - {name: noisy, resolution_deg: 6, noise_stddev: 0.03, dropout: 0.05}
+  - {name: clean, resolution_deg: 3}
+  - {name: noisy, resolution_deg: 3, noise_stddev: 0.03, dropout: 0.05}
+  - {name: clean_heading, resolution_deg: 3, motion_law: heading}

@@ -179,8 +179,9 @@ TEST(SuiteParse, TheReadmeExampleLoadsAndExpandsAsItsCommentsSay) {
   // wall, sim1, forest seeds 0..49, room 3, a bent tube, BARN 0, 6, ..., 294, BARN 17 and 19.
   EXPECT_EQ(suite.scenes.size(), 1u + 1u + 50u + 1u + 1u + 50u + 1u + 1u);
   EXPECT_EQ(suite.avoiders.size(), 2u);
-  EXPECT_EQ(suite.variants.size(), 2u);
-  EXPECT_EQ(ExpandSuite(suite).size(), suite.scenes.size() * 2 * 2);
+  ASSERT_EQ(suite.variants.size(), 3u);
+  EXPECT_EQ(suite.variants[2].motion_law, MotionLawKind::kHeading);
+  EXPECT_EQ(ExpandSuite(suite).size(), suite.scenes.size() * 2 * 3);
 }
 
 TEST(SuiteTimeLimit, FactorScalesTheReferenceTimeAndEntriesComeFirst) {
