@@ -1,6 +1,7 @@
 # Wires scenes, avoiders and metrics together; the `oabench` command.
 add_library(oabench_experiments
   atomic_file.cc
+  claims_table.cc
   command_line.cc
   decision_data.cc
   episode_command.cc
@@ -18,6 +19,7 @@ add_library(oabench_experiments
   scene_geometry_json.cc
   step_command.cc
   suite.cc
+  suite_claims.cc
   suite_outputs.cc
   suite_results.cc
   suite_runner.cc

@@ -19,10 +19,11 @@ constexpr const char* kRunHelp =
 Runs an experiment suite (YAML; see experiments/suites/README.md): every scene x variant x
 avoider x repetition, each episode seeded from the suite seed and its key, so results are the
 same for any --jobs. Each finished episode is appended to DIR/episodes.csv at once; at the end
-the file is in the canonical episode order, and DIR/summary.md, summary.csv, summary.tex and
-DIR/plots/ are written, and the summary's headline columns printed. Wall-clock times (compute
-time per step, wall time, host) go to DIR/timings/, apart from the results. Exit 0 when the
-suite ran (episodes that end in `error` included); exit 2 for bad input.
+the file is in the canonical episode order, and DIR/summary.md, summary.csv, summary.tex,
+DIR/plots/ and, when the suite declares claims, DIR/claims.md and claims.csv are written, and
+the summary's headline columns printed. Wall-clock times (compute time per step, wall time,
+host) go to DIR/timings/, apart from the results. Exit 0 when the suite ran (episodes that end
+in `error` included); exit 2 for bad input.
 
 options:
   --out DIR      output folder (default: the suite's `output`, else results/<suite name>/)

@@ -319,12 +319,7 @@ SuiteAvoider ParseAvoider(const YamlReader& reader, const YAML::Node& node,
     avoider.type = reader.Text(*type_node, fields.Child("type"));
     avoider.id = avoider.type;
     if (const YAML::Node* n = fields.Find("id")) {
-      avoider.id = reader.Text(*n, fields.Child("id"));
-      if (!IsPlainId(avoider.id)) {
-        reader.Fail(*n, fields.Child("id"),
-                    "expected letters, digits, '_', '-' or '.' (not only dots), got " +
-                        YamlReader::Describe(*n));
-      }
+      avoider.id = ReadPlainId(reader, *n, fields.Child("id"));
     }
     if (const YAML::Node* n = fields.Find("parameters")) {
       avoider.parameters = ParseAssignmentsMap(reader, *n, fields.Child("parameters"));
@@ -365,13 +360,7 @@ SuiteVariant ParseVariant(const YamlReader& reader, const YAML::Node& node,
       reader, node, key,
       {"name", "noise_stddev", "dropout", "resolution_deg", "range", "motion_law", "d_obs"});
   SuiteVariant variant;
-  const YAML::Node& name = fields.Required("name");
-  variant.name = reader.Text(name, fields.Child("name"));
-  if (!IsPlainId(variant.name)) {
-    reader.Fail(name, fields.Child("name"),
-                "expected letters, digits, '_', '-' or '.' (not only dots), got " +
-                    YamlReader::Describe(name));
-  }
+  variant.name = ReadPlainId(reader, fields.Required("name"), fields.Child("name"));
   if (const YAML::Node* n = fields.Find("noise_stddev")) {
     variant.noise_stddev_m =
         reader.InRange(*n, fields.Child("noise_stddev"), SensorSpecRanges::kNoiseStddev);
@@ -396,6 +385,17 @@ SuiteVariant ParseVariant(const YamlReader& reader, const YAML::Node& node,
   return variant;
 }
 
+// The scenes' families in order of first appearance.
+std::vector<std::string> Families(const std::vector<SuiteScene>& scenes) {
+  std::vector<std::string> families;
+  for (const SuiteScene& scene : scenes) {
+    if (std::find(families.begin(), families.end(), scene.family) == families.end()) {
+      families.push_back(scene.family);
+    }
+  }
+  return families;
+}
+
 const YAML::Node& Sequence(const YamlReader& reader, const Fields& fields, std::string_view key) {
   const YAML::Node& node = fields.Required(key);
   if (!node.IsSequence() || node.size() == 0) {
@@ -413,7 +413,7 @@ Suite Parse(const YamlReader& reader, const YAML::Node& root) {
   const Fields fields(
       reader, root, "",
       {"name", "seed", "scenes", "avoiders", "repetitions", "sensor_variants", "time_limit",
-       "time_limit_factor", "time_limit_min", "motion_law", "d_obs", "output", "traces"});
+       "time_limit_factor", "time_limit_min", "motion_law", "d_obs", "output", "traces", "claims"});
   Suite suite;
   suite.file = reader.file();
   const YAML::Node& name = fields.Required("name");
@@ -480,6 +480,9 @@ Suite Parse(const YamlReader& reader, const YAML::Node& root) {
   if (const YAML::Node* n = fields.Find("d_obs")) suite.d_obs_from = ParseDObs(reader, *n, "d_obs");
   if (const YAML::Node* n = fields.Find("output")) suite.output_dir = reader.Text(*n, "output");
   if (const YAML::Node* n = fields.Find("traces")) suite.keep_traces = reader.Boolean(*n, "traces");
+  if (const YAML::Node* n = fields.Find("claims")) {
+    suite.claims = ParseSuiteClaims(reader, *n, "claims", Families(suite.scenes));
+  }
   const double episodes = static_cast<double>(suite.scenes.size()) * suite.avoiders.size() *
                           suite.variants.size() * suite.repetitions;
   if (episodes > kMaxSuiteEpisodes) {
@@ -511,6 +514,16 @@ std::string Assignments(const ParameterAssignments& assignments) {
 }
 
 }  // namespace
+
+std::string ReadPlainId(const YamlReader& reader, const YAML::Node& node, const std::string& key) {
+  const std::string id = reader.Text(node, key);
+  if (!IsPlainId(id)) {
+    reader.Fail(node, key,
+                "expected letters, digits, '_', '-' or '.' (not only dots), got " +
+                    YamlReader::Describe(node));
+  }
+  return id;
+}
 
 Suite ParseSuite(const std::string& text, const std::string& file) {
   const YamlReader reader(file);

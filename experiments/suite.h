@@ -9,8 +9,15 @@
 #include "algorithms/motion_law.h"
 #include "algorithms/parameters.h"
 #include "environments/scene_source.h"
+#include "experiments/suite_claims.h"
+
+namespace YAML {
+class Node;
+}
 
 namespace oabench {
+
+class YamlReader;
 
 // One scene of a suite: where it comes from, and what tables call it.
 struct SuiteScene {
@@ -69,7 +76,15 @@ struct Suite {
   std::optional<ObstacleDistanceFrom> d_obs_from;  // overrides every scene's control.d_obs
   std::string output_dir;   // "" -> results/<name>
   bool keep_traces = true;  // write DIR/traces/<key>.csv per episode
+  // The claims measured over the episodes (DIR/claims.md); like published figures, they decide
+  // no episode, so they are not in the suite's digest.
+  std::vector<SuiteClaim> claims;
 };
+
+// The text of `node`, which must be an id of letters, digits, '_', '-' and '.', not only dots
+// (the form of avoider ids and variant and claim names: they end up in episode keys, CSV cells
+// and file names); else an InputError "file:line:column: key: expected ...".
+std::string ReadPlainId(const YamlReader& reader, const YAML::Node& node, const std::string& key);
 
 // Reads a suite file. Scene file paths are resolved against the suite file's folder first, then
 // the current folder. Every error is an InputError starting "file:line:column: key: ".
@@ -94,7 +109,7 @@ std::vector<SuiteEpisode> ExpandSuite(const Suite& suite);
 // A fingerprint of everything in the suite that decides its episodes' rows: the seed, the
 // repetitions, the time-limit rules, the motion law and d_obs, every scene entry (a scene file's
 // bytes included), every avoider with its parameters and every variant (its motion law and d_obs
-// included); not its name, output folder, traces flag or published figures. 16 hex digits
+// included); not its name, output folder, traces flag, published figures or claims. 16 hex digits
 // (FNV-1a 64). `oabench run --resume` and `oabench merge` refuse to join rows of suites whose
 // fingerprints differ.
 std::string SuiteDigest(const Suite& suite);

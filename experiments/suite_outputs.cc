@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "experiments/atomic_file.h"
+#include "experiments/claims_table.h"
 #include "experiments/python_plot.h"
 #include "experiments/suite_timings.h"
 #include "experiments/summary.h"
@@ -19,6 +20,10 @@ void FinishResultSet(const std::string& dir, const std::vector<CsvRow>& rows, co
   inputs.suite_name = suite_name;
   inputs.expected_episodes = expected_episodes;
   WriteSummaryFiles(dir, inputs);
+  const bool claims = suite != nullptr && !suite->claims.empty();
+  if (claims) {
+    WriteClaimsFiles(dir, ClaimsInputs{&suite->claims, &rows, suite_name, expected_episodes});
+  }
   const std::vector<CsvRow> timings =
       TimingsOfEpisodes(ReadTimingRows(TimingsFolder(dir) + "/episodes.csv"), rows);
   if (!timings.empty()) {
@@ -26,6 +31,10 @@ void FinishResultSet(const std::string& dir, const std::vector<CsvRow>& rows, co
                         [&](std::ostream& csv) { WriteTimingSummaryCsv(rows, timings, csv); });
   }
   WriteSummaryTerminal(inputs, dir + "/summary.md", out);
+  if (claims) {
+    out << "\nClaims (" << suite->claims.size() << ", each figure defined there): " << dir
+        << "/claims.md\n";
+  }
   out.flush();
   if (!plots) return;
   const std::string script = PlotScriptsFolder() + "/plot_suite.py";

@@ -10,7 +10,8 @@
 namespace oabench {
 
 // What `oabench run` and `oabench merge` do once DIR/episodes.csv is complete: summary.md, .csv
-// and .tex, timings/summary.csv (when there are timings), then the plots
+// and .tex, timings/summary.csv (when there are timings), claims.md and claims.csv (when the
+// suite declares claims: experiments/claims_table.h), then the plots
 // (experiments/plots/plot_suite.py) when `plots` is set and python3 is there. A plotting failure
 // is a warning on `log`, never an error: the results are on disk. Prints the summary's headline
 // columns on `out` (WriteSummaryTerminal).

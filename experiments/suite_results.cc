@@ -249,6 +249,15 @@ const std::string& Cell(const CsvRow& row, std::string_view column) {
   return row.at(ColumnIndex(column));
 }
 
+std::vector<std::string> DistinctCells(const std::vector<CsvRow>& rows, std::string_view column) {
+  std::vector<std::string> values;
+  std::set<std::string> seen;
+  for (const CsvRow& row : rows) {
+    if (seen.insert(Cell(row, column)).second) values.push_back(Cell(row, column));
+  }
+  return values;
+}
+
 std::string NumberCell(double value) {
   if (!std::isfinite(value)) return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
   char text[32];

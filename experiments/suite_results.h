@@ -80,5 +80,8 @@ std::string NumberCell(const std::optional<double>& value);
 std::optional<double> ParseNumberCell(const std::string& text);
 std::optional<double> CellNumber(const CsvRow& row, std::string_view column);
 const std::string& Cell(const CsvRow& row, std::string_view column);
+// The distinct values of a column in order of first appearance (in canonical rows, the order
+// the suite names its scenes, avoiders and variants).
+std::vector<std::string> DistinctCells(const std::vector<CsvRow>& rows, std::string_view column);
 
 }  // namespace oabench

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <map>
 #include <numeric>
-#include <set>
 #include <tuple>
 
 #include "experiments/atomic_file.h"
@@ -14,16 +13,6 @@
 namespace oabench {
 
 namespace {
-
-// Distinct values of a column in order of first appearance (the canonical episode order).
-std::vector<std::string> Distinct(const std::vector<CsvRow>& rows, std::string_view column) {
-  std::vector<std::string> values;
-  std::set<std::string> seen;
-  for (const CsvRow& row : rows) {
-    if (seen.insert(Cell(row, column)).second) values.push_back(Cell(row, column));
-  }
-  return values;
-}
 
 std::optional<double> Mean(const std::vector<double>& values) {
   if (values.empty()) return std::nullopt;
@@ -208,9 +197,9 @@ std::vector<GroupSummary> SummarizeEpisodes(const std::vector<CsvRow>& rows,
   std::map<std::string, const CsvRow*> timing_of_key;
   for (const CsvRow& row : timings) timing_of_key.emplace(row[1], &row);  // `episode, key, ...`
   std::vector<GroupSummary> summaries;
-  for (const std::string& family : Distinct(rows, "family")) {
-    for (const std::string& avoider : Distinct(rows, "avoider")) {
-      for (const std::string& variant : Distinct(rows, "variant")) {
+  for (const std::string& family : DistinctCells(rows, "family")) {
+    for (const std::string& avoider : DistinctCells(rows, "avoider")) {
+      for (const std::string& variant : DistinctCells(rows, "variant")) {
         const auto it = groups.find({family, avoider, variant});
         if (it == groups.end()) continue;
         GroupSummary g;

@@ -3,7 +3,6 @@
 
 #include <set>
 
-#include "algorithms/input_error.h"
 #include "experiments/suite.h"
 #include "tests/experiments/suite_test_support.h"
 #include "tests/markdown_blocks.h"
@@ -21,14 +20,8 @@ Suite ParseIn(const std::filesystem::path& dir, const std::string& text) {
   return LoadSuite((dir / "suite.yaml").string());
 }
 
-// The message of the InputError that parsing `text` throws ("" if none).
 std::string ErrorOf(const std::filesystem::path& dir, const std::string& text) {
-  try {
-    ParseIn(dir, text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::SuiteErrorOf(dir, text);
 }
 
 TEST(SuiteParse, ReadsEverySection) {
@@ -182,6 +175,9 @@ TEST(SuiteParse, TheReadmeExampleLoadsAndExpandsAsItsCommentsSay) {
   ASSERT_EQ(suite.variants.size(), 3u);
   EXPECT_EQ(suite.variants[2].motion_law, MotionLawKind::kHeading);
   EXPECT_EQ(ExpandSuite(suite).size(), suite.scenes.size() * 2 * 3);
+  ASSERT_EQ(suite.claims.size(), 1u);
+  EXPECT_EQ(suite.claims[0].families, (std::vector<std::string>{"forest", "file:wall"}));
+  EXPECT_EQ(suite.claims[0].figures.size(), 5u);
 }
 
 TEST(SuiteTimeLimit, FactorScalesTheReferenceTimeAndEntriesComeFirst) {

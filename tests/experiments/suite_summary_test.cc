@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/claims_table.h"
 #include "experiments/suite_runner.h"
 #include "experiments/summary.h"
 #include "tests/experiments/suite_test_support.h"
@@ -174,7 +175,7 @@ TEST(Summary, TerminalSummaryHasTheHeadlineColumnsWithinTheWidth) {
 
 // The committed result sets print within the width too.
 TEST(Summary, CommittedResultSetsPrintWithinTheWidth) {
-  for (const char* name : {"thesis", "compare"}) {
+  for (const char* name : {"thesis", "compare", "claims"}) {
     const std::string dir = std::string(OABENCH_SOURCE_DIR) + "/results/" + name;
     const EpisodesFile file = ReadEpisodesFile(dir + "/episodes.csv");
     ASSERT_FALSE(file.rows.empty()) << dir;
@@ -191,6 +192,21 @@ TEST(Summary, CommittedResultSetsPrintWithinTheWidth) {
     EXPECT_GT(lines.size(), SummarizeEpisodes(file.rows).size()) << name;
     for (const std::string& line : lines) EXPECT_LE(line.size(), kTerminalWidth) << line;
   }
+}
+
+// The committed claims table is the one its suite's claims give on its episodes (after an edit of
+// the claims, `oabench merge results/claims --out results/claims` tables them again).
+TEST(Summary, CommittedClaimsTableIsTheOneItsEpisodesGive) {
+  const std::string dir = std::string(OABENCH_SOURCE_DIR) + "/results/claims";
+  const EpisodesFile file = ReadEpisodesFile(dir + "/episodes.csv");
+  const Suite suite = LoadSuite(std::string(OABENCH_SOURCE_DIR) + "/" + file.header.suite_file);
+  ASSERT_FALSE(suite.claims.empty());
+  ClaimsInputs inputs{&suite.claims, &file.rows, file.header.suite, file.header.episodes};
+  std::ostringstream md, csv;
+  WriteClaimsMarkdown(inputs, md);
+  WriteClaimsCsv(inputs, csv);
+  EXPECT_EQ(md.str(), testing::ReadText(dir + "/claims.md"));
+  EXPECT_EQ(csv.str(), testing::ReadText(dir + "/claims.csv"));
 }
 
 // A real unsolvable scene (the goal sealed in a box) in a real run.

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/input_error.h"
+#include "experiments/suite.h"
 #include "experiments/suite_results.h"
 #include "experiments/suite_timings.h"
 
@@ -37,6 +39,17 @@ inline std::string ReadText(const std::filesystem::path& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// The message of the InputError that loading `text` as DIR/suite.yaml throws ("" if none).
+inline std::string SuiteErrorOf(const std::filesystem::path& dir, const std::string& text) {
+  WriteText(dir / "suite.yaml", text);
+  try {
+    LoadSuite((dir / "suite.yaml").string());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 // Two small scenes (a free one and one with a post to pass) with a 12 deg sensor, so an episode
