@@ -319,12 +319,7 @@ SuiteAvoider ParseAvoider(const YamlReader& reader, const YAML::Node& node,
     avoider.type = reader.Text(*type_node, fields.Child("type"));
     avoider.id = avoider.type;
     if (const YAML::Node* n = fields.Find("id")) {
-      avoider.id = reader.Text(*n, fields.Child("id"));
-      if (!IsPlainId(avoider.id)) {
-        reader.Fail(*n, fields.Child("id"),
-                    "expected letters, digits, '_', '-' or '.' (not only dots), got " +
-                        YamlReader::Describe(*n));
-      }
+      avoider.id = ReadPlainId(reader, *n, fields.Child("id"));
     }
     if (const YAML::Node* n = fields.Find("parameters")) {
       avoider.parameters = ParseAssignmentsMap(reader, *n, fields.Child("parameters"));
@@ -339,18 +334,33 @@ SuiteAvoider ParseAvoider(const YamlReader& reader, const YAML::Node& node,
   return avoider;
 }
 
-SensorVariant ParseVariant(const YamlReader& reader, const YAML::Node& node,
-                           const std::string& key) {
-  const Fields fields(reader, node, key,
-                      {"name", "noise_stddev", "dropout", "resolution_deg", "range"});
-  SensorVariant variant;
-  const YAML::Node& name = fields.Required("name");
-  variant.name = reader.Text(name, fields.Child("name"));
-  if (!IsPlainId(variant.name)) {
-    reader.Fail(name, fields.Child("name"),
-                "expected letters, digits, '_', '-' or '.' (not only dots), got " +
-                    YamlReader::Describe(name));
+MotionLawKind ParseMotionLaw(const YamlReader& reader, const YAML::Node& node,
+                             const std::string& key) {
+  try {
+    return ParseMotionLawKind(node.IsScalar() ? node.Scalar() : "");
+  } catch (const InputError&) {
+    reader.Fail(
+        node, key,
+        "expected " + std::string(MotionLawNames()) + ", got " + YamlReader::Describe(node));
   }
+}
+
+ObstacleDistanceFrom ParseDObs(const YamlReader& reader, const YAML::Node& node,
+                               const std::string& key) {
+  try {
+    return ParseObstacleDistanceFrom(node.IsScalar() ? node.Scalar() : "");
+  } catch (const InputError&) {
+    reader.Fail(node, key, "expected 'surface' or 'centre', got " + YamlReader::Describe(node));
+  }
+}
+
+SuiteVariant ParseVariant(const YamlReader& reader, const YAML::Node& node,
+                          const std::string& key) {
+  const Fields fields(
+      reader, node, key,
+      {"name", "noise_stddev", "dropout", "resolution_deg", "range", "motion_law", "d_obs"});
+  SuiteVariant variant;
+  variant.name = ReadPlainId(reader, fields.Required("name"), fields.Child("name"));
   if (const YAML::Node* n = fields.Find("noise_stddev")) {
     variant.noise_stddev_m =
         reader.InRange(*n, fields.Child("noise_stddev"), SensorSpecRanges::kNoiseStddev);
@@ -366,7 +376,24 @@ SensorVariant ParseVariant(const YamlReader& reader, const YAML::Node& node,
   if (const YAML::Node* n = fields.Find("range")) {
     variant.range_m = reader.InRange(*n, fields.Child("range"), SensorSpecRanges::kRange);
   }
+  if (const YAML::Node* n = fields.Find("motion_law")) {
+    variant.motion_law = ParseMotionLaw(reader, *n, fields.Child("motion_law"));
+  }
+  if (const YAML::Node* n = fields.Find("d_obs")) {
+    variant.d_obs_from = ParseDObs(reader, *n, fields.Child("d_obs"));
+  }
   return variant;
+}
+
+// The scenes' families in order of first appearance.
+std::vector<std::string> Families(const std::vector<SuiteScene>& scenes) {
+  std::vector<std::string> families;
+  for (const SuiteScene& scene : scenes) {
+    if (std::find(families.begin(), families.end(), scene.family) == families.end()) {
+      families.push_back(scene.family);
+    }
+  }
+  return families;
 }
 
 const YAML::Node& Sequence(const YamlReader& reader, const Fields& fields, std::string_view key) {
@@ -386,7 +413,7 @@ Suite Parse(const YamlReader& reader, const YAML::Node& root) {
   const Fields fields(
       reader, root, "",
       {"name", "seed", "scenes", "avoiders", "repetitions", "sensor_variants", "time_limit",
-       "time_limit_factor", "time_limit_min", "motion_law", "d_obs", "output", "traces"});
+       "time_limit_factor", "time_limit_min", "motion_law", "d_obs", "output", "traces", "claims"});
   Suite suite;
   suite.file = reader.file();
   const YAML::Node& name = fields.Required("name");
@@ -425,7 +452,7 @@ Suite Parse(const YamlReader& reader, const YAML::Node& root) {
     std::set<std::string> names;
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string key = "sensor_variants[" + std::to_string(i) + "]";
-      SensorVariant variant = ParseVariant(reader, list[i], key);
+      SuiteVariant variant = ParseVariant(reader, list[i], key);
       if (!names.insert(variant.name).second) {
         reader.Fail(list[i], key + ".name",
                     "expected a unique name, got '" + variant.name + "' twice");
@@ -434,7 +461,7 @@ Suite Parse(const YamlReader& reader, const YAML::Node& root) {
     }
     (void)n;
   } else {
-    suite.variants.push_back(SensorVariant{"default", {}, {}, {}, {}});
+    suite.variants.push_back(SuiteVariant{"default", {}, {}, {}, {}, {}, {}});
   }
   if (const YAML::Node* n = fields.Find("time_limit")) {
     suite.time_limit_s = reader.InRange(*n, "time_limit", kTimeLimitRange_s);
@@ -448,23 +475,14 @@ Suite Parse(const YamlReader& reader, const YAML::Node& root) {
     suite.time_limit_min_s = reader.InRange(*n, "time_limit_min", kTimeLimitMinRange_s);
   }
   if (const YAML::Node* n = fields.Find("motion_law")) {
-    try {
-      suite.motion_law = ParseMotionLawKind(n->IsScalar() ? n->Scalar() : "");
-    } catch (const InputError&) {
-      reader.Fail(*n, "motion_law",
-                  "expected " + std::string(MotionLawNames()) + ", got " +
-                      YamlReader::Describe(*n));
-    }
+    suite.motion_law = ParseMotionLaw(reader, *n, "motion_law");
   }
-  if (const YAML::Node* n = fields.Find("d_obs")) {
-    try {
-      suite.d_obs_from = ParseObstacleDistanceFrom(n->IsScalar() ? n->Scalar() : "");
-    } catch (const InputError&) {
-      reader.Fail(*n, "d_obs", "expected 'surface' or 'centre', got " + YamlReader::Describe(*n));
-    }
-  }
+  if (const YAML::Node* n = fields.Find("d_obs")) suite.d_obs_from = ParseDObs(reader, *n, "d_obs");
   if (const YAML::Node* n = fields.Find("output")) suite.output_dir = reader.Text(*n, "output");
   if (const YAML::Node* n = fields.Find("traces")) suite.keep_traces = reader.Boolean(*n, "traces");
+  if (const YAML::Node* n = fields.Find("claims")) {
+    suite.claims = ParseSuiteClaims(reader, *n, "claims", Families(suite.scenes));
+  }
   const double episodes = static_cast<double>(suite.scenes.size()) * suite.avoiders.size() *
                           suite.variants.size() * suite.repetitions;
   if (episodes > kMaxSuiteEpisodes) {
@@ -496,6 +514,16 @@ std::string Assignments(const ParameterAssignments& assignments) {
 }
 
 }  // namespace
+
+std::string ReadPlainId(const YamlReader& reader, const YAML::Node& node, const std::string& key) {
+  const std::string id = reader.Text(node, key);
+  if (!IsPlainId(id)) {
+    reader.Fail(node, key,
+                "expected letters, digits, '_', '-' or '.' (not only dots), got " +
+                    YamlReader::Describe(node));
+  }
+  return id;
+}
 
 Suite ParseSuite(const std::string& text, const std::string& file) {
   const YamlReader reader(file);
@@ -571,10 +599,15 @@ std::string SuiteDigest(const Suite& suite) {
     text +=
         "avoider " + avoider.id + "|" + avoider.type + "|" + Assignments(avoider.parameters) + "\n";
   }
-  for (const SensorVariant& variant : suite.variants) {
-    text += "variant " + variant.name + "|" + Exact(variant.noise_stddev_m) + "|" +
-            Exact(variant.dropout_probability) + "|" + Exact(variant.resolution_deg) + "|" +
-            Exact(variant.range_m) + "\n";
+  for (const SuiteVariant& variant : suite.variants) {
+    // The law and d_obs only when set, as the suite's d_obs above: a suite that sets neither
+    // keeps the digest it had before variants could.
+    text +=
+        "variant " + variant.name + "|" + Exact(variant.noise_stddev_m) + "|" +
+        Exact(variant.dropout_probability) + "|" + Exact(variant.resolution_deg) + "|" +
+        Exact(variant.range_m) +
+        (variant.motion_law ? "|motion_law " + std::string(ToString(*variant.motion_law)) : "") +
+        (variant.d_obs_from ? "|d_obs " + std::string(ToString(*variant.d_obs_from)) : "") + "\n";
   }
   char digest[17];
   std::snprintf(digest, sizeof(digest), "%016llx",
@@ -601,6 +634,14 @@ std::optional<double> EpisodeTimeLimit(const Suite& suite, const SuiteScene& sce
   if (suite.time_limit_s) return suite.time_limit_s;
   if (suite.time_limit_factor && have_reference) return from_factor(*suite.time_limit_factor);
   return std::nullopt;
+}
+
+std::optional<MotionLawKind> MotionLawOverride(const Suite& suite, const SuiteVariant& variant) {
+  return variant.motion_law ? variant.motion_law : suite.motion_law;
+}
+
+std::optional<ObstacleDistanceFrom> DObsOverride(const Suite& suite, const SuiteVariant& variant) {
+  return variant.d_obs_from ? variant.d_obs_from : suite.d_obs_from;
 }
 
 std::string SuiteOutputDir(const Suite& suite, const std::string& override_dir) {

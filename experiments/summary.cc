@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <map>
 #include <numeric>
-#include <set>
 #include <tuple>
 
 #include "experiments/atomic_file.h"
@@ -14,16 +13,6 @@
 namespace oabench {
 
 namespace {
-
-// Distinct values of a column in order of first appearance (the canonical episode order).
-std::vector<std::string> Distinct(const std::vector<CsvRow>& rows, std::string_view column) {
-  std::vector<std::string> values;
-  std::set<std::string> seen;
-  for (const CsvRow& row : rows) {
-    if (seen.insert(Cell(row, column)).second) values.push_back(Cell(row, column));
-  }
-  return values;
-}
 
 std::optional<double> Mean(const std::vector<double>& values) {
   if (values.empty()) return std::nullopt;
@@ -208,9 +197,9 @@ std::vector<GroupSummary> SummarizeEpisodes(const std::vector<CsvRow>& rows,
   std::map<std::string, const CsvRow*> timing_of_key;
   for (const CsvRow& row : timings) timing_of_key.emplace(row[1], &row);  // `episode, key, ...`
   std::vector<GroupSummary> summaries;
-  for (const std::string& family : Distinct(rows, "family")) {
-    for (const std::string& avoider : Distinct(rows, "avoider")) {
-      for (const std::string& variant : Distinct(rows, "variant")) {
+  for (const std::string& family : DistinctCells(rows, "family")) {
+    for (const std::string& avoider : DistinctCells(rows, "avoider")) {
+      for (const std::string& variant : DistinctCells(rows, "variant")) {
         const auto it = groups.find({family, avoider, variant});
         if (it == groups.end()) continue;
         GroupSummary g;
@@ -288,7 +277,7 @@ void WriteSummaryMarkdown(const SummaryInputs& inputs, std::ostream& out) {
          "episodes of the share of steps that head into an obstacle). The avoider's compute "
          "time per step, a wall-clock measurement, is in timings/summary.csv.\n\n";
   const bool variant = groups.empty() ? false : ShowVariant(groups);
-  out << "| family | avoider |" << (variant ? " sensor |" : "")
+  out << "| family | avoider |" << (variant ? " variant |" : "")
       << " episodes | success [95% CI] | collision | timeout | error | path ratio [IQR] | "
          "time to goal s | speed m/s | oscillation /m (median, mean) | max goal dev deg | "
          "toward obstacle |\n|---|---|"
@@ -321,7 +310,7 @@ void WriteSummaryMarkdown(const SummaryInputs& inputs, std::ostream& out) {
     out << "\n## Published figures beside ours\n\n"
            "Time and mean speed (mean over repetitions) of each episode of the scenes with "
            "published figures.\n\n| scene | source | avoider |"
-        << (variant ? " sensor |" : "")
+        << (variant ? " variant |" : "")
         << " published time s | our time s | published speed m/s | our speed m/s | outcome |\n"
            "|---|---|---|"
         << (variant ? "---|" : "") << "---|---|---|---|---|\n";
@@ -336,7 +325,7 @@ void WriteSummaryMarkdown(const SummaryInputs& inputs, std::ostream& out) {
 
 void WriteSummaryTerminal(const SummaryInputs& inputs, const std::string& full_table,
                           std::ostream& out) {
-  constexpr std::size_t kName = 20;  // avoider ids and sensor variants are cut to this
+  constexpr std::size_t kName = 20;  // avoider ids and variant names are cut to this
   const std::vector<CsvRow>& rows = *inputs.rows;
   const std::vector<GroupSummary> groups = SummarizeEpisodes(rows);
   const bool variant = groups.empty() ? false : ShowVariant(groups);
@@ -351,7 +340,7 @@ void WriteSummaryTerminal(const SummaryInputs& inputs, const std::string& full_t
   out << "n: solvable episodes. success: rate [95% Wilson interval]. Over the successes, medians:"
          " time to goal s,\npath ratio [IQR]. oscillation: heading reversals per metre, "
          "median.\n\n";
-  std::vector<std::vector<std::string>> table = {{"avoider", "sensor", "n", "success [95% CI]",
+  std::vector<std::vector<std::string>> table = {{"avoider", "variant", "n", "success [95% CI]",
                                                   "collision", "time s", "path ratio [IQR]",
                                                   "oscillation /m"}};
   for (const GroupSummary& g : groups) {
@@ -476,7 +465,7 @@ void WriteSummaryTex(const SummaryInputs& inputs, std::ostream& out) {
          "over every solvable episode. n: solvable episodes (unsolvable scenes are listed in "
          "summary.md).\n"
       << "\\begin{tabular}{lllrlrrlr}\n\\hline\n"
-      << "family & avoider & sensor & $n$ & success [95\\% CI] & coll. & t/o & path ratio & "
+      << "family & avoider & variant & $n$ & success [95\\% CI] & coll. & t/o & path ratio & "
          "osc./m \\\\\n\\hline\n";
   const auto pct = [](const std::string& text) {
     std::string out;

@@ -3,7 +3,6 @@
 
 #include <set>
 
-#include "algorithms/input_error.h"
 #include "experiments/suite.h"
 #include "tests/experiments/suite_test_support.h"
 #include "tests/markdown_blocks.h"
@@ -21,14 +20,8 @@ Suite ParseIn(const std::filesystem::path& dir, const std::string& text) {
   return LoadSuite((dir / "suite.yaml").string());
 }
 
-// The message of the InputError that parsing `text` throws ("" if none).
 std::string ErrorOf(const std::filesystem::path& dir, const std::string& text) {
-  try {
-    ParseIn(dir, text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::SuiteErrorOf(dir, text);
 }
 
 TEST(SuiteParse, ReadsEverySection) {
@@ -179,8 +172,12 @@ TEST(SuiteParse, TheReadmeExampleLoadsAndExpandsAsItsCommentsSay) {
   // wall, sim1, forest seeds 0..49, room 3, a bent tube, BARN 0, 6, ..., 294, BARN 17 and 19.
   EXPECT_EQ(suite.scenes.size(), 1u + 1u + 50u + 1u + 1u + 50u + 1u + 1u);
   EXPECT_EQ(suite.avoiders.size(), 2u);
-  EXPECT_EQ(suite.variants.size(), 2u);
-  EXPECT_EQ(ExpandSuite(suite).size(), suite.scenes.size() * 2 * 2);
+  ASSERT_EQ(suite.variants.size(), 3u);
+  EXPECT_EQ(suite.variants[2].motion_law, MotionLawKind::kHeading);
+  EXPECT_EQ(ExpandSuite(suite).size(), suite.scenes.size() * 2 * 3);
+  ASSERT_EQ(suite.claims.size(), 1u);
+  EXPECT_EQ(suite.claims[0].families, (std::vector<std::string>{"forest", "file:wall"}));
+  EXPECT_EQ(suite.claims[0].figures.size(), 5u);
 }
 
 TEST(SuiteTimeLimit, FactorScalesTheReferenceTimeAndEntriesComeFirst) {
