@@ -22,13 +22,14 @@ Merges the output folders of `oabench run --shard I/N` (or of interrupted runs) 
 set, identical to an unsharded run: DIR/episodes.csv with one header and the rows in the
 canonical episode order (a key present twice is kept once), the traces, the wall-clock times of
 DIR/timings/ (those the inputs have), summary.md, summary.csv, summary.tex (the headline columns
-printed), claims.md and claims.csv when the suite declares claims, and the plots. Every input
+printed), the paired tests (paired.md, paired.csv), claims.md and claims.csv when the suite
+declares claims, and the plots. Every input
 must hold the same suite. Exit 2 for bad input.
 
 options:
   --out DIR      the merged folder (created if missing); one of the inputs merges in place,
                  and any other folder holding results is moved aside to DIR.previous-N first
-  --no-plots     skip experiments/plots/plot_suite.py
+  --no-plots     no plots (the paired tests, paired.md, still run)
 )";
 
 }  // namespace

@@ -7,9 +7,10 @@ namespace oabench {
 
 std::string PlotScriptsFolder() { return OABENCH_PLOTS_DIR; }
 
-std::string FindPythonWithMatplotlib() {
+std::string FindAnalysisPython() {
   for (const char* candidate : {"/usr/bin/python3", "python3"}) {
-    const std::string probe = std::string(candidate) + " -c 'import matplotlib' >/dev/null 2>&1";
+    const std::string probe =
+        std::string(candidate) + " -c 'import matplotlib, scipy' >/dev/null 2>&1";
     if (std::system(probe.c_str()) == 0) return candidate;
   }
   return "";
@@ -29,13 +30,17 @@ std::string ShellQuote(const std::string& text) {
 
 std::string PlotScriptCommand(const std::string& script,
                               const std::vector<std::string>& arguments) {
-  static const std::string python = FindPythonWithMatplotlib();
+  static const std::string python = FindAnalysisPython();
   if (python.empty()) {
-    throw std::runtime_error(
-        "no python3 with matplotlib for the plot (Debian: python3-matplotlib)");
+    std::string message = "no ";
+    message += kAnalysisPythonNeeds;
+    throw std::runtime_error(message);
   }
   std::string command = python + " " + ShellQuote(PlotScriptsFolder() + "/" + script);
-  for (const std::string& argument : arguments) command += " " + ShellQuote(argument);
+  for (const std::string& argument : arguments) {
+    command += ' ';
+    command += ShellQuote(argument);
+  }
   return command;
 }
 

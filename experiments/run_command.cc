@@ -19,9 +19,10 @@ constexpr const char* kRunHelp =
 Runs an experiment suite (YAML; see experiments/suites/README.md): every scene x variant x
 avoider x repetition, each episode seeded from the suite seed and its key, so results are the
 same for any --jobs. Each finished episode is appended to DIR/episodes.csv at once; at the end
-the file is in the canonical episode order, and DIR/summary.md, summary.csv, summary.tex,
-DIR/plots/ and, when the suite declares claims, DIR/claims.md and claims.csv are written, and
-the summary's headline columns printed. Wall-clock times (compute time per step, wall time,
+the file is in the canonical episode order, and DIR/summary.md, summary.csv, summary.tex, the
+paired tests of each avoider against orm (paired.md, paired.csv: McNemar on success, Wilcoxon on
+path ratio and time), DIR/plots/ and, when the suite declares claims, DIR/claims.md and
+claims.csv are written, and the summary's headline columns printed. Wall-clock times (compute time per step, wall time,
 host) go to DIR/timings/, apart from the results. Exit 0 when the suite ran (episodes that end
 in `error` included); exit 2 for bad input.
 
@@ -33,7 +34,7 @@ options:
   --resume       keep the rows already in DIR/episodes.csv and run only the missing episodes
                  (a truncated last line, from a killed run, is dropped and run again); without
                  it, a DIR holding earlier results is moved aside to DIR.previous-N first
-  --no-plots     skip experiments/plots/plot_suite.py
+  --no-plots     no plots (the paired tests, paired.md, still run)
   --quiet        no progress on stderr
 )";
 

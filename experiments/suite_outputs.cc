@@ -1,7 +1,8 @@
 #include "experiments/suite_outputs.h"
 
 #include <cstdlib>
-#include <filesystem>
+#include <string>
+#include <vector>
 
 #include "experiments/atomic_file.h"
 #include "experiments/claims_table.h"
@@ -10,6 +11,40 @@
 #include "experiments/summary.h"
 
 namespace oabench {
+
+namespace {
+
+// Runs experiments/plots/SCRIPT on the result folder; a failure is a warning: the results the
+// C++ side wrote are complete without it.
+bool RunAnalysisScript(const std::string& script, const std::vector<std::string>& arguments,
+                       std::ostream& log) {
+  const std::string command = PlotScriptCommand(script, arguments) + " >&2";
+  const int status = std::system(command.c_str());
+  if (status == 0) return true;
+  log << "warning: " << script << " failed (" << command << " exit status " << status
+      << "); the results in " << arguments.front() << " are complete without it\n";
+  return false;
+}
+
+// The paired tests (experiments/plots/paired_tests.py: paired.md and .csv, and with `plots` their
+// outcome plot), then the plots (plot_suite.py).
+void RunAnalysisScripts(const std::string& dir, bool plots, std::ostream& out, std::ostream& log) {
+  if (FindAnalysisPython().empty()) {
+    log << "warning: no paired tests and no plots: no " << kAnalysisPythonNeeds << "\n";
+    return;
+  }
+  std::vector<std::string> paired_arguments = {dir};
+  if (plots) paired_arguments.push_back("--plot");
+  if (RunAnalysisScript("paired_tests.py", paired_arguments, log)) {
+    out << "Paired tests: " << dir << "/paired.md\n";
+    out.flush();
+  }
+  if (plots && RunAnalysisScript("plot_suite.py", {dir}, log)) {
+    log << "plots in " << dir << "/plots/\n";
+  }
+}
+
+}  // namespace
 
 void FinishResultSet(const std::string& dir, const std::vector<CsvRow>& rows, const Suite* suite,
                      const std::string& suite_name, std::size_t expected_episodes, bool plots,
@@ -36,25 +71,7 @@ void FinishResultSet(const std::string& dir, const std::vector<CsvRow>& rows, co
         << "/claims.md\n";
   }
   out.flush();
-  if (!plots) return;
-  const std::string script = PlotScriptsFolder() + "/plot_suite.py";
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(script, error)) {
-    log << "warning: no plots: " << script << " not found\n";
-    return;
-  }
-  if (FindPythonWithMatplotlib().empty()) {
-    log << "warning: no plots: no python3 with matplotlib (Debian: python3-matplotlib)\n";
-    return;
-  }
-  const std::string command = PlotScriptCommand("plot_suite.py", {dir}) + " >&2";
-  const int status = std::system(command.c_str());
-  if (status != 0) {
-    log << "warning: plotting failed (" << command << " exit status " << status
-        << "); the results in " << dir << " are complete\n";
-  } else {
-    log << "plots in " << dir << "/plots/\n";
-  }
+  RunAnalysisScripts(dir, plots, out, log);
 }
 
 }  // namespace oabench

@@ -14,14 +14,18 @@ struct CommandRun {
   std::string out;  // stdout and stderr together
 };
 
-inline CommandRun RunOabench(const std::string& arguments) {
-  const std::string command = std::string(OABENCH_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
+// Runs a shell command, its stderr joined to its stdout.
+inline CommandRun RunCommand(const std::string& command) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   std::string out;
   char buffer[4096];
   while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) out.append(buffer, n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+inline CommandRun RunOabench(const std::string& arguments) {
+  return RunCommand(std::string(OABENCH_BINARY) + " " + arguments);
 }
 
 }  // namespace oabench::testing

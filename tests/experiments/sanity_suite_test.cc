@@ -44,8 +44,7 @@ const Exception* FindException(const std::string& scene, const std::string& avoi
 }
 
 // Scenes where an obstacle stands on the straight line from start to goal.
-const std::set<std::string> kLineBlocked = {"scenes/sanity/wall.yaml",
-                                            "scenes/sanity/pillar.yaml"};
+const std::set<std::string> kLineBlocked = {"scenes/sanity/wall.yaml", "scenes/sanity/pillar.yaml"};
 
 TEST(SanitySuite, EveryAvoiderReachesEveryGoalButItsPublishedFailures) {
   const Suite suite =
@@ -64,7 +63,9 @@ TEST(SanitySuite, EveryAvoiderReachesEveryGoalButItsPublishedFailures) {
     const std::string& outcome = Cell(row, "outcome");
     ASSERT_EQ(Cell(row, "reference_status"), "solved") << scene;
     if (avoider == "straight") {
-      if (kLineBlocked.contains(scene)) EXPECT_NE(outcome, "success") << scene;
+      if (kLineBlocked.contains(scene)) {
+        EXPECT_NE(outcome, "success") << scene;
+      }
       continue;
     }
     EXPECT_NE(outcome, "collision") << scene << " " << avoider;
@@ -73,9 +74,8 @@ TEST(SanitySuite, EveryAvoiderReachesEveryGoalButItsPublishedFailures) {
       EXPECT_NE(outcome, "success") << scene << " " << avoider << " succeeds now: remove its "
                                     << "exception (" << exception->why << ")";
     } else {
-      EXPECT_EQ(outcome, "success")
-          << scene << " " << avoider << ": ends " << Cell(row, "final_goal_distance_m")
-          << " m from the goal";
+      EXPECT_EQ(outcome, "success") << scene << " " << avoider << ": ends "
+                                    << Cell(row, "final_goal_distance_m") << " m from the goal";
     }
   }
 }

@@ -497,16 +497,9 @@ TEST(StepReplay, AnInterruptedReplayLeavesNothingBehind) {
            {start + "\n", "clip.gif"},             // a video the same way
        }) {
     std::ofstream(dir / "stream.jsonl") << stream;
-    const std::string command =
-        PlotScriptCommand("replay.py", {(dir / "stream.jsonl").string(), (dir / out).string()}) +
-        " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    ASSERT_NE(pipe, nullptr);
-    std::string said;
-    char buffer[512];
-    while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) said.append(buffer, n);
-    const int status = pclose(pipe);
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << said;
+    const auto [exit_code, said] = testing::RunCommand(
+        PlotScriptCommand("replay.py", {(dir / "stream.jsonl").string(), (dir / out).string()}));
+    EXPECT_EQ(exit_code, 1) << said;
     EXPECT_NE(said.find("nothing written"), std::string::npos) << said;
     EXPECT_FALSE(std::filesystem::exists(dir / out)) << out;
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 #include <sstream>
@@ -339,6 +340,25 @@ TEST(SuiteRunner, PlotsShowEverySensorVariantsSuccessRates) {
   ASSERT_EQ(run.exit_code, 0) << run.out;
   EXPECT_EQ(testing::PngSize(dir / "out" / "plots" / "success_rates.png"), std::make_pair(600, 850))
       << run.out;
+  EXPECT_NE(testing::PngSize(dir / "out" / "plots" / "paired_outcomes.png").first, 0) << run.out;
+}
+
+// Paired tests come with every run, plots or not: here of pf_strong against pf (no orm in the
+// suite, so its first avoider), per variant for each scene's family and for all of them.
+TEST(SuiteRunner, RunsPairTheAvoidersEvenWithoutPlots) {
+  const auto dir = SuiteTempDir();
+  SmallSuite(dir);
+  const BinaryRun run = RunBinary("run " + (dir / "suite.yaml").string() + " --out " +
+                                  (dir / "out").string() + " --quiet --no-plots");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_NE(run.out.find((dir / "out" / "paired.md").string()), std::string::npos) << run.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "plots"));
+  const std::string paired = ReadText(dir / "out" / "paired.csv");
+  EXPECT_EQ(std::count(paired.begin(), paired.end(), '\n'), 7) << paired;  // header, 2 x 3
+  for (const std::string row :
+       {"\nclean,file:open,pf_strong,pf,2,", "\nnoisy,all,pf_strong,pf,4,"}) {
+    EXPECT_NE(paired.find(row), std::string::npos) << row << " in\n" << paired;
+  }
 }
 
 TEST(SuiteRunner, MergeRefusesShardsOfDifferentSuiteDefinitions) {
@@ -465,10 +485,9 @@ TEST(SuiteCli, RunWritesEveryOutputAndRejectsBadInput) {
   testing::SpawnOptions streams;
   streams.stdout_path = (dir / "stdout.txt").string();
   streams.stderr_path = (dir / "stderr.txt").string();
-  const pid_t pid = testing::SpawnOabench(
-      {"run", (dir / "suite.yaml").string(), "--out", (dir / "out").string(), "--jobs", "2",
-       "--no-plots"},
-      streams);
+  const pid_t pid = testing::SpawnOabench({"run", (dir / "suite.yaml").string(), "--out",
+                                           (dir / "out").string(), "--jobs", "2", "--no-plots"},
+                                          streams);
   ASSERT_EQ(testing::ExitCode(testing::WaitForChild(pid)), 0) << ReadText(dir / "stderr.txt");
   // On stdout, the headline columns: a line per avoider and sensor under each family's name,
   // every line within 120 columns.
