@@ -13,7 +13,8 @@ void DescribeAdapterParameters(ParameterTable& table, AdapterParameters* p) {
              "1: climb or descend toward the goal's altitude beside MRPT's horizontal direction "
              "(2.5D); 0: the pure 2D adapter, horizontal only");
   table.Real("footprint_margin_m", &p->footprint_margin_m, 0.0, 10.0,
-             "points within R + this (m) of the vertical axis limit the vertical component");
+             "the footprint F = R + this (m): the disc swept in the horizontal scan, and the "
+             "points within F of the vertical axis limit the vertical component");
   table.Real("vertical_security_distance_m", &p->vertical_security_distance_m, 1e-3, 1e3,
              "the vertical component slows below this clearance above/below (m), 0 at contact");
   table.Flag("mrpt_speed_cap", &p->mrpt_speed_cap,

@@ -17,8 +17,12 @@ Eigen::Vector3d HorizontalChoice(HolonomicEngine& engine, const AvoiderInput& in
   const HorizontalScanOptions options{static_cast<int>(parameters.sectors),
                                       parameters.reference_distance_m,
                                       input.robot.radius_m + parameters.slice_margin_m};
+  // The footprint F = R + margin, as for the vertical clearance: a 3 deg scan can leave a corner
+  // between its rays just outside the sphere's own disc (the thesis' two doorways: a sweep of R
+  // passed it and the robot touched it at 0.002 m/s).
   step->slice_points =
-      BuildHorizontalScan(input.points_R, step->frame, input.robot.radius_m, options, scan);
+      BuildHorizontalScan(input.points_R, step->frame,
+                          input.robot.radius_m + parameters.footprint_margin_m, options, scan);
   // MRPT's methods divide by the obstacle distance (VFF: 1 / d): keep contact finite.
   for (double& value : *scan) value = std::max(value, 1e-6);
 

@@ -23,7 +23,8 @@ struct HolonomicStep {
 };
 
 // One step of an MRPT peer:
-//   1. the horizontal scan of the slice |p . up| <= R + slice_margin_m into `scan`;
+//   1. the horizontal scan of the slice |p . up| <= R + slice_margin_m, for a disc of radius
+//      R + footprint_margin_m, into `scan`;
 //   2. MRPT's method (`navigate()` with unit speed and obstacle range) on it, the target being
 //      the goal's horizontal part over the reference distance, cut to length 1 (a target
 //      beyond the scan's horizon lies on it); its angle becomes a horizontal unit direction
