@@ -4,6 +4,7 @@ file(GLOB OABENCH_ORM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/orm/
 add_library(oabench_algorithms
   avoider.cc
   motion_law.cc
+  obstacle_distance.cc
   parameters.cc
   registry.cc
   potential_field/potential_field_avoider.cc

@@ -60,7 +60,7 @@ struct MotionCommand {
 
 // Computes (v, w) from the desired direction `direction_R` (unit, robot frame) and the clearance
 // to the closest sensed obstacle, `clearance_m` = distance from the robot's surface (radius
-// `radius_m`). `speed_cap_mps` is the avoider's own speed request, which can only lower the speed.
+// `radius_m`; the episode estimates it from the scan: algorithms/obstacle_distance.h). `speed_cap_mps` is the avoider's own speed request, which can only lower the speed.
 //
 //   theta = angle(direction, e_x)
 //   v = v_max * max(0, pi/2 - theta) / (pi/2) * min(1, d_obs / Ds)   (last factor: slow-down)

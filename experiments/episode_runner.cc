@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <numbers>
 
 #include "algorithms/motion_law.h"
 
@@ -12,15 +13,14 @@ namespace oabench {
 
 namespace {
 
-// Nearest sensed point's distance from the robot's surface: the d_obs of the motion law, as the
-// robot itself can know it (from its sensor, not from the simulator's ground truth).
-double SensedClearance(const std::vector<Eigen::Vector3d>& points_R, double radius_m) {
-  double nearest_m = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& p : points_R) {
-    const double d = p.norm();
-    if (std::isfinite(d)) nearest_m = std::min(nearest_m, d);
-  }
-  return nearest_m - radius_m;
+// The sensor's rays in each cell of the law's d_obs estimate when the sensor is noisy
+// (algorithms/obstacle_distance.h); an exact sensor's nearest point is the nearest obstacle.
+constexpr int kNoisyObstacleDistanceCellRays = 3;
+
+ObstacleDistanceEstimator MakeObstacleDistanceEstimator(const SensorSpec& sensor) {
+  return ObstacleDistanceEstimator(
+      sensor.resolution_deg * std::numbers::pi / 180.0,
+      sensor.noise_stddev_m > 0.0 ? kNoisyObstacleDistanceCellRays : 1);
 }
 
 Eigen::Vector3d UnitOrZero(const Eigen::Vector3d& v) {
@@ -39,6 +39,7 @@ EpisodeSimulation::EpisodeSimulation(SimulatedWorld& world, Avoider& avoider,
       avoider_(avoider),
       options_(options),
       law_(world.scene().motion),
+      obstacle_distance_(MakeObstacleDistanceEstimator(world.scene().sensor)),
       time_limit_s_(options.time_limit_s.value_or(world.scene().time_limit_s)),
       rng_(options.seed) {
   const Scene& scene = world_.scene();
@@ -96,7 +97,8 @@ void EpisodeSimulation::Step() {
   const auto elapsed = std::chrono::steady_clock::now() - started;
   if (options_.observer) options_.observer->OnStep(input_, &output_, {});
 
-  const double sensed_clearance_m = SensedClearance(points_R_, radius_m);
+  // d_obs as the robot can know it, from its own scan (not the simulator's ground truth).
+  const double sensed_clearance_m = obstacle_distance_.DistanceFromCentre(points_R_) - radius_m;
   const MotionCommand command =
       ComputeMotionCommand(output_.direction_R, sensed_clearance_m, radius_m, law_,
                            output_.speed_mps.value_or(std::numeric_limits<double>::infinity()));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "algorithms/avoider.h"
+#include "algorithms/obstacle_distance.h"
 #include "environments/robot_motion.h"
 #include "environments/simulated_world.h"
 #include "metrics/episode_trace.h"
@@ -24,11 +25,11 @@ class StepObserver {
 };
 
 struct EpisodeOptions {
-  std::uint64_t seed = 0;                   // seeds the sensor's noise and dropout
-  std::optional<MotionLawKind> motion_law;  // overrides the scene's `control.motion_law`
+  std::uint64_t seed = 0;                          // seeds the sensor's noise and dropout
+  std::optional<MotionLawKind> motion_law;         // overrides the scene's `control.motion_law`
   std::optional<ObstacleDistanceFrom> d_obs_from;  // overrides the scene's `control.d_obs`
-  std::optional<double> time_limit_s;       // overrides the scene's `time_limit`
-  std::optional<bool> slow_down;            // overrides the scene's `control.slow_down`
+  std::optional<double> time_limit_s;              // overrides the scene's `time_limit`
+  std::optional<bool> slow_down;                   // overrides the scene's `control.slow_down`
   // Integration sub-steps: each moves at most this share of the robot radius and turns at most
   // max_substep_turn_rad, so the polyline of sub-steps (which the collision check sweeps
   // exactly) follows the commanded arc closely.
@@ -61,6 +62,7 @@ class EpisodeSimulation {
   Avoider& avoider_;
   EpisodeOptions options_;
   MotionLawParameters law_;
+  ObstacleDistanceEstimator obstacle_distance_;  // the law's d_obs from the scan
   double time_limit_s_;
   std::mt19937_64 rng_;
   RobotPose pose_;

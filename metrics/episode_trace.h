@@ -21,7 +21,7 @@ struct TraceRow {
   double speed_mps = 0.0;            // commanded v
   double turn_rate_radps = 0.0;      // commanded w
   double clearance_m = 0.0;          // true clearance (FCL) at the start of the step
-  double sensed_clearance_m = 0.0;   // what the motion law saw: nearest sensed point - R
+  double sensed_clearance_m = 0.0;   // what the motion law saw: d_obs from the scan - R
   double compute_time_us = 0.0;      // the avoider's Step() alone
   int status = 0;                    // AvoiderStatus as an integer
   int sensed_points = 0;
