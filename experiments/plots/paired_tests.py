@@ -29,6 +29,9 @@ import sys
 
 from scipy import stats
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from result_files import number, read_csv  # noqa: E402
+
 OUTCOME_COLOURS = {"success": "#2e7d32", "timeout": "#f9a825", "collision": "#c62828"}
 OTHER_COLOUR = "#9e9e9e"  # error, or anything a later outcome adds
 
@@ -39,12 +42,6 @@ COLUMNS = [
     "time_pairs", "time_median_difference_s", "time_wilcoxon_p", "time_wilcoxon_p_holm",
 ]
 TESTS = ("mcnemar_p", "path_wilcoxon_p", "time_wilcoxon_p")
-
-
-def read_episodes(path):
-    """The rows of DIR/episodes.csv ('#' lines are its header comments)."""
-    with open(path, newline="") as f:
-        return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
 def ordered(values):
@@ -74,14 +71,6 @@ def episodes_by_pair_key(rows):
         key = (row["variant"], row["scene"], row["repetition"])
         table.setdefault(row["avoider"], {})[key] = row
     return table
-
-
-def number(text):
-    try:
-        value = float(text)
-    except (TypeError, ValueError):
-        return None
-    return value if value == value else None
 
 
 def mcnemar_p(reference_only, avoider_only):
@@ -285,7 +274,7 @@ def main(argv):
             return 2
     episodes_path = os.path.join(directory, "episodes.csv")
     try:
-        rows = read_episodes(episodes_path)
+        rows = read_csv(episodes_path)
         reference = choose_reference(rows, reference)
     except (OSError, KeyError, ValueError) as error:
         sys.stderr.write("paired_tests.py: %s: %s\n" % (episodes_path, error))

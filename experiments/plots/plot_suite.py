@@ -27,20 +27,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import scene_drawing  # noqa: E402
-
-
-def read_csv(path):
-    """Rows of a CSV with '#' comment lines, as dicts."""
-    with open(path, newline="") as f:
-        lines = [line for line in f if not line.startswith("#")]
-    return list(csv.DictReader(lines))
-
-
-def number(text):
-    try:
-        return float(text)
-    except (TypeError, ValueError):
-        return None
+from result_files import number, read_csv  # noqa: E402
 
 
 def safe_name(text):
