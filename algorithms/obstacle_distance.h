@@ -15,8 +15,10 @@ namespace oabench {
 // law's slow-down then makes the robot crawl. So with a noisy sensor the rays are grouped into
 // cells of `cell_rays` x `cell_rays` rays of the sensor's grid (azimuth pi - i step, elevation
 // pi/2 - j step: environments/range_sensor.h) and the estimate is the least of the cells'
-// median ranges. A cell's median is a surface's range when the surface fills at least half the
-// cell: with 3 x 3 rays of 3 deg, a post 0.1 m wide counts up to about 1.3 m from the centre.
+// median ranges. A cell's median is a surface's range when the surface fills most of the cell:
+// a tall surface three ray columns wide always fills two columns of one cell, so with 3 x 3 rays
+// of 3 deg a post 0.1 m wide always counts within 0.64 m of the centre (where it spans 9 deg),
+// and farther only where it falls well on the grid; the avoiders still see every point.
 // Non-finite points are skipped; infinity when there is no finite point. The buffers are kept
 // across calls: no allocation in steady state.
 class ObstacleDistanceEstimator {
