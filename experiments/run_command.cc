@@ -14,16 +14,18 @@ namespace oabench {
 namespace {
 
 constexpr const char* kRunHelp =
-    R"(usage: oabench run SUITE [--out DIR] [--jobs N] [--shard I/N] [--resume]
+    R"(usage: oabench run SUITE [--out DIR] [--jobs N] [--shard I/N] [--resume] [--no-plots]
+                   [--quiet]
 
 Runs an experiment suite (YAML; see experiments/suites/README.md): every scene x variant x
 avoider x repetition, each episode seeded from the suite seed and its key, so results are the
 same for any --jobs. Each finished episode is appended to DIR/episodes.csv at once; at the end
 the file is in the canonical episode order, and DIR/summary.md, summary.csv, summary.tex, the
-paired tests of each avoider against orm (paired.md, paired.csv: McNemar on success, Wilcoxon on
-path ratio and time), DIR/plots/ and, when the suite declares claims, DIR/claims.md and
-claims.csv are written, and the summary's headline columns printed. Wall-clock times (compute time per step, wall time,
-host) go to DIR/timings/, apart from the results. Exit 0 when the suite ran (episodes that end
+paired tests of each avoider against orm or the suite's first avoider (paired.md, paired.csv:
+McNemar on success, Wilcoxon on path ratio and time), DIR/plots/ and, when the suite declares
+claims, DIR/claims.md and claims.csv are written, and the summary's headline columns printed.
+Wall-clock times (compute time per step, wall time, host) go to DIR/timings/, apart from the
+results. Exit 0 when the suite ran (episodes that end
 in `error` included); exit 2 for bad input.
 
 options:

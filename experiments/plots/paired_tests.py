@@ -9,15 +9,17 @@ solvable episodes that both avoiders ran:
   McNemar's exact test on success: the discordant pairs (the reference succeeds and the avoider
     does not, or the reverse) against a fair coin (scipy.stats.binomtest);
   Wilcoxon's signed-rank test on the path-length ratio and on the time to goal over the pairs
-    both solved (scipy.stats.wilcoxon: zero differences dropped, the exact distribution up to
-    50 nonzero differences, the normal approximation beyond), with the median difference
-    avoider minus reference.
+    both solved (scipy.stats.wilcoxon: zero differences dropped; up to 50 nonzero differences
+    scipy's exact distribution, which does not correct for tied ranks, the normal approximation
+    beyond), with the median difference avoider minus reference.
 Each variant also gets a family `all`: every pair of its families together.
 p-values are two-sided; a Holm-adjusted column controls the family-wise error over every test in
 the file. A test with nothing to rank (no discordant pair, no nonzero difference) has no p-value.
 
 The reference is --reference, else `orm` when the suite runs it, else the suite's first avoider.
-Writes DIR/paired.csv and DIR/paired.md and, with --plot, DIR/plots/paired_outcomes.png: per
+A shard's folder holds some avoiders only: its tests cover those; `oabench merge` writes the
+full ones. Writes DIR/paired.csv and DIR/paired.md in place (a later `run` or `merge` writes
+them again against the default reference) and, with --plot, DIR/plots/paired_outcomes.png: per
 variant, every episode's outcome (columns: scene and repetition, grouped by family; rows: the
 avoiders, the reference first), so the pairs behind each test can be read off.
 """
@@ -27,7 +29,12 @@ import os
 import statistics
 import sys
 
-from scipy import stats
+try:
+    from scipy import stats
+except ImportError:
+    sys.stderr.write("paired_tests.py: needs scipy (Debian: python3-scipy, which scripts/setup "
+                     "installs for /usr/bin/python3)\n")
+    sys.exit(2)
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from result_files import number, read_csv  # noqa: E402
@@ -187,8 +194,9 @@ def write_markdown(f, out, reference, suite):
     f.write(
         "Episodes pair up on (variant, scene, repetition): same scene, same seeds. Success: "
         "pairs, how many both solved, the discordant pairs (%s only, avoider only) and McNemar's "
-        "exact p. Path ratio and time: over the pairs both solved, n, the median difference "
-        "(avoider minus %s) and Wilcoxon's signed-rank p. Every p is two-sided, with its Holm "
+        "exact p. Path ratio and time: over the pairs both solved, n (the test drops the zero "
+        "differences among them), the median difference (avoider minus %s) and Wilcoxon's "
+        "signed-rank p. Every p is two-sided, with its Holm "
         "adjustment over the %d tests of this file in brackets; – when there is nothing to test. "
         "Columns in paired.csv; written by experiments/plots/paired_tests.py.\n\n"
         % (reference, reference, sum(row[name] is not None for row in out for name in TESTS)))
@@ -225,7 +233,7 @@ def plot_outcomes(rows, reference, path):
                              if key[0] == v) for v in variants}
     widest = max(len(c) for c in columns_of.values())
     fig, axes = plt.subplots(len(variants), 1, squeeze=False,
-                             figsize=(min(40, 3 + 0.08 * widest),
+                             figsize=(min(40, max(9, 3 + 0.08 * widest)),
                                       1.0 + (0.9 + 0.3 * len(avoiders)) * len(variants)))
     for ax, variant in zip(axes[:, 0], variants):
         columns = columns_of[variant]
@@ -258,14 +266,17 @@ def plot_outcomes(rows, reference, path):
 
 
 def main(argv):
-    if len(argv) < 2 or argv[1] in ("-h", "--help"):
+    if len(argv) < 2 or "-h" in argv[1:] or "--help" in argv[1:]:
         print(__doc__)
         return 0 if len(argv) >= 2 else 2
     directory = argv[1]
     reference, plot = None, False
     rest = argv[2:]
     while rest:
-        if rest[0] == "--reference" and len(rest) > 1:
+        if rest[0] == "--reference":
+            if len(rest) < 2:
+                sys.stderr.write("paired_tests.py: --reference: expected an avoider id after it\n")
+                return 2
             reference, rest = rest[1], rest[2:]
         elif rest[0] == "--plot":
             plot, rest = True, rest[1:]

@@ -189,16 +189,16 @@ TEST(PairedTests, AnotherReferenceSwapsTheDiscordantCountsAndAnUnknownOneIsBadIn
   EXPECT_EQ(ReadText(dir / "paired.csv"), before) << "a refused run leaves the files alone";
 }
 
-// The outcome plot: one panel per variant (clean, noisy), 3 inches plus 0.08 per column of the
-// widest (18 paired scenes) wide and 1 + 2 x (0.9 + 0.3 per avoider) inches high, at 100 dpi
-// (a pixel either way: matplotlib truncates 4.44 x 100).
+// The outcome plot: one panel per variant (clean, noisy), 1 + 2 x (0.9 + 0.3 per avoider) inches
+// high at 100 dpi, and 9 inches wide: 3 plus 0.08 per column of the widest (18 paired scenes)
+// would be 4.44, too narrow for the panels' titles and the legend.
 TEST(PairedTests, PlotShowsOnePanelPerVariant) {
   const auto dir = SuiteTempDir();
   WriteEpisodes(dir, SyntheticEpisodes());
   const auto run = RunPairedTests(dir, {"--plot"});
   ASSERT_EQ(run.exit_code, 0) << run.out;
   const auto [width, height] = testing::PngSize(dir / "plots" / "paired_outcomes.png");
-  EXPECT_NEAR(width, 444, 1);
+  EXPECT_EQ(width, 900);
   EXPECT_EQ(height, 400);
 }
 
