@@ -32,10 +32,12 @@ double ObstacleDistanceEstimator::DistanceFromCentre(std::span<const Eigen::Vect
   // The ray of each point from its direction (noise moves a point along its ray only), then its
   // cell; a counting sort groups the ranges by cell.
   cell_of_point_.resize(points_R.size());
+  range_of_point_m_.resize(points_R.size());
   std::fill(cell_start_.begin(), cell_start_.end(), 0);
   for (size_t k = 0; k < points_R.size(); ++k) {
     const Eigen::Vector3d& p = points_R[k];
     const double d = p.norm();
+    range_of_point_m_[k] = d;
     if (!std::isfinite(d) || d <= 0.0) {
       cell_of_point_[k] = -1;
       continue;
@@ -54,7 +56,7 @@ double ObstacleDistanceEstimator::DistanceFromCentre(std::span<const Eigen::Vect
   ranges_m_.resize(static_cast<size_t>(cell_start_.back()));
   // Scatter with the starts as cursors, then walk the cells again to restore the starts.
   for (size_t k = 0; k < points_R.size(); ++k) {
-    if (cell_of_point_[k] >= 0) ranges_m_[cell_start_[cell_of_point_[k]]++] = points_R[k].norm();
+    if (cell_of_point_[k] >= 0) ranges_m_[cell_start_[cell_of_point_[k]]++] = range_of_point_m_[k];
   }
   for (size_t c = cell_start_.size() - 1; c > 0; --c) cell_start_[c] = cell_start_[c - 1];
   cell_start_[0] = 0;

@@ -41,6 +41,7 @@ class ObstacleDistanceEstimator {
   int azimuth_cells_;
   int elevation_cells_;
   std::vector<int> cell_of_point_;
+  std::vector<double> range_of_point_m_;
   std::vector<int> cell_start_;  // counting sort of the points' ranges by cell
   std::vector<double> ranges_m_;
 };

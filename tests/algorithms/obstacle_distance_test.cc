@@ -69,15 +69,21 @@ TEST(ObstacleDistance, APostCountsWhenItFillsMostOfACell) {
   EXPECT_DOUBLE_EQ(cells.DistanceFromCentre(post(1)), 3.0);
 }
 
-// The cells follow the sensor's grid: the same scan turned by whole rays gives the same answer,
-// and repeating it reuses the buffers with the same result.
+// The cells follow the sensor's grid: two ray columns 0.9 m away, the first and the last of one
+// cell (columns 21 and 23), fill two thirds of it and count; turned by a whole cell (3 rays) they
+// still do, turned by one ray they fall into two cells and do not. Repeating a scan reuses the
+// buffers with the same result.
 TEST(ObstacleDistance, CellsFollowTheSensorsGrid) {
   ObstacleDistanceEstimator cells(kStep_rad, 3);
   const auto ranges = [](int shift) {
-    return Scan([shift](int i, int) { return ((i + shift) % 120) / 3 == 7 ? 0.9 : 2.0; });
+    return Scan([shift](int i, int) {
+      const int column = (i + 120 - shift) % 120;
+      return column == 21 || column == 23 ? 0.9 : 2.0;
+    });
   };
   EXPECT_DOUBLE_EQ(cells.DistanceFromCentre(ranges(0)), 0.9);
   EXPECT_DOUBLE_EQ(cells.DistanceFromCentre(ranges(3)), 0.9);
+  EXPECT_DOUBLE_EQ(cells.DistanceFromCentre(ranges(1)), 2.0);
   EXPECT_DOUBLE_EQ(cells.DistanceFromCentre(ranges(0)), 0.9);
   EXPECT_THROW(ObstacleDistanceEstimator(0.0, 3), std::invalid_argument);
   EXPECT_THROW(ObstacleDistanceEstimator(kStep_rad, 0), std::invalid_argument);
