@@ -20,8 +20,8 @@ namespace oabench {
 // of 3 deg a post 0.1 m wide always counts within 0.64 m of the centre (where it spans 9 deg),
 // and farther only where it falls well on the grid; the avoiders still see every point. The
 // price: under noise, beside obstacles a few centimetres thin the estimate can read far more
-// clearance than there is (measured up to 0.8 m too much beside 3 cm pillars, 1% of steps
-// beyond 0.3 m in forests of 3-8 cm trunks), so the law slows down less there.
+// clearance than there is, so the law slows down less there (experiments/suites/
+// thin_obstacles.yaml measures it: up to 0.78 m too much beside 3 cm pillars and trunks).
 // Non-finite points are skipped; infinity when there is no finite point. The buffers are kept
 // across calls: no allocation in steady state.
 class ObstacleDistanceEstimator {
